@@ -1,4 +1,4 @@
-//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>]`:
+//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>] [--plan]`:
 //! the drainage phase diagram.
 //!
 //! Every point of a (log M, log Ca) grid is a drainage run of `configs/drainage.toml` (quick
@@ -6,10 +6,12 @@
 //! number and viscosity ratio set, and the viscosities chosen so that the Reynolds number on
 //! the narrowest throat, Re = ρ v w/μ_min with v = Ca σ/μ_n, equals the tier's target: the
 //! smallest viscosity (hence the cheapest run) the inertia bound allows (DESIGN §5, "what a
-//! point costs"). The points run as separate `pfsph run` processes, `--jobs` at a time; a
+//! point costs"), raised where needed so that neither fluid's Ohnesorge number μ/√(ρσh)
+//! falls below the tier's floor (a stability bound, measured). The points run as separate `pfsph run` processes, `--jobs` at a time; a
 //! point whose run directory holds a completed `summary.json` for the same scene is skipped,
 //! so an interrupted sweep resumes. The results go to `<out>`: `phase_diagram.{png,svg,csv,json}`,
 //! `saturation_profiles.png`, `patterns.png` and `report.md`.
+//! `--plan` prints each point's estimated cost and runs nothing.
 
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
@@ -33,6 +35,11 @@ pub struct Tier {
     pub log_ca: Vec<f64>,
     /// Target Reynolds number on the narrowest throat.
     pub reynolds: f64,
+    /// Smallest Ohnesorge number μ/√(ρσh) either fluid may have: below it the lightly damped
+    /// fluid is not stable in the outlet manifold (measured: Oh = 0.008 and 0.014 stop with a
+    /// density excursion at M = 10, Oh = 0.025 runs), so the viscosities are raised to it and
+    /// the Reynolds number falls below the target there.
+    pub ohnesorge_min: f64,
 }
 
 fn quick() -> Tier {
@@ -42,6 +49,7 @@ fn quick() -> Tier {
         log_m: vec![-1.0, 0.0, 1.0],
         log_ca: vec![-2.5, -2.0, -1.5],
         reynolds: 5.0,
+        ohnesorge_min: 0.025,
     }
 }
 
@@ -52,6 +60,7 @@ fn full() -> Tier {
         log_m: vec![-2.0, -1.0, 0.0, 1.0, 2.0],
         log_ca: vec![-3.0, -2.5, -2.0, -1.5, -1.0],
         reynolds: 2.0,
+        ohnesorge_min: 0.025,
     }
 }
 
@@ -133,10 +142,10 @@ pub fn run(args: &[String]) -> Result<()> {
     let only = arg_value(args, "--only").map(str::to_string);
     for a in args {
         if a.starts_with("--")
-            && !["--quick", "--full", "--out", "--jobs", "--only"].contains(&a.as_str())
+            && !["--quick", "--full", "--out", "--jobs", "--only", "--plan"].contains(&a.as_str())
         {
             bail!(
-                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>"
+                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>, --plan"
             );
         }
     }
@@ -175,12 +184,27 @@ pub fn run(args: &[String]) -> Result<()> {
             if only.as_ref().is_some_and(|o| !name.contains(o.as_str())) {
                 continue;
             }
-            let (scene, cost) = point_scene(&template, lm, lc, tier.reynolds)?;
+            let (scene, cost) = point_scene(&template, lm, lc, tier.reynolds, tier.ohnesorge_min)?;
             points.push((name, lm, lc, scene, cost));
         }
     }
     points.sort_by(|a, b| b.4.total_cmp(&a.4));
     let total_cost: f64 = points.iter().map(|p| p.4).sum();
+    if args.iter().any(|a| a == "--plan") {
+        // The estimate only: Δt from the acoustic and viscous limits, steps to 1.2 domain
+        // crossings, at the throughput measured on the 2-core machine (1e6 particle-steps/s
+        // per core, docs/benchmarks.md).
+        println!("point,estimated_particle_steps,estimated_core_seconds");
+        for (name, _, _, _, cost) in &points {
+            println!("{name},{cost:.3e},{:.0}", cost / 1.0e6);
+        }
+        println!(
+            "total,{total_cost:.3e},{:.0} (about {:.1} h on {jobs} cores)",
+            total_cost / 1.0e6,
+            total_cost / 1.0e6 / 3600.0 / jobs as f64
+        );
+        return Ok(());
+    }
     eprintln!(
         "xtask validate: {} tier, {} points, about {:.2e} particle-steps in all, {jobs} at a time, into {}",
         tier.name,
@@ -265,6 +289,7 @@ fn point_scene(
     log_m: f64,
     log_ca: f64,
     reynolds: f64,
+    ohnesorge_min: f64,
 ) -> Result<(String, f64)> {
     let mut t = template.clone();
     let dx = get_f64(&t, &["resolution", "dx"])?;
@@ -283,7 +308,10 @@ fn point_scene(
     let (m, ca) = (10f64.powf(log_m), 10f64.powf(log_ca));
     // Re = ρ v w/μ_min with v = Ca σ/μ_n and μ_min = min(μ_n, μ_n/M):
     // μ_n² = ρ Ca σ w max(M, 1)/Re.
-    let mu_n = (rho * ca * sigma * throat * m.max(1.0) / reynolds).sqrt();
+    // The Ohnesorge floor on the less viscous fluid: μ_min ≥ Oh_min √(ρσh).
+    let mu_n_re = (rho * ca * sigma * throat * m.max(1.0) / reynolds).sqrt();
+    let mu_floor = ohnesorge_min * (rho * sigma * h).sqrt();
+    let mu_n = mu_n_re.max(mu_floor * m.max(1.0));
     let mu_w = mu_n / m;
     let v = ca * sigma / mu_n;
     let mut fl = fluids;

@@ -503,6 +503,19 @@ fn run_dim<const D: usize>(loaded: &LoadedScene, opts: &RunOptions) -> Result<Su
         drainage_state = r.drainage;
         true
     } else {
+        // A fresh run in a reused directory: the diagnostics of an earlier failed run would
+        // otherwise sit beside this run's results as if they were its own.
+        for stale in ["failed_state.csv", "last_good_state.csv"] {
+            match std::fs::remove_file(out.join(stale)) {
+                Ok(()) => {}
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+                Err(e) => {
+                    return Err(e).with_context(|| {
+                        format!("removing the stale {}", out.join(stale).display())
+                    });
+                }
+            }
+        }
         write_atomically(&out.join(SCENE_COPY), |w| {
             w.write_all(loaded.text.as_bytes())
         })
@@ -512,7 +525,9 @@ fn run_dim<const D: usize>(loaded: &LoadedScene, opts: &RunOptions) -> Result<Su
     let dx = solver.config().dx;
     let run_attrs = vec![
         RunAttribute::text("scene", loaded.name()),
-        RunAttribute::text("scene_file", loaded.file.display().to_string()),
+        // The copy beside the snapshots, so the file does not depend on where the run started
+        // (summary.json keeps the original path).
+        RunAttribute::text("scene_file", SCENE_COPY),
         RunAttribute::text("pfsph_version", env!("CARGO_PKG_VERSION")),
         RunAttribute::f64("dx", dx, "m"),
         RunAttribute::f64("h", solver.config().h, "m"),

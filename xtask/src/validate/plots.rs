@@ -335,9 +335,10 @@ pub fn report(
         tier.name
     ));
     s.push_str(&format!(
-        "Template `{template}`; {} points; viscosities chosen for Re = {} on the narrowest throat; sweep wall time {seconds:.0} s.\n\n",
+        "Template `{template}`; {} points; viscosities chosen for Re = {} on the narrowest throat, raised where needed so that both fluids have an Ohnesorge number μ/√(ρσh) ≥ {} (the Re column gives what each point ran at); sweep wall time {seconds:.0} s.\n\n",
         results.len(),
-        tier.reynolds
+        tier.reynolds,
+        tier.ohnesorge_min
     ));
     s.push_str("| log M | log Ca | log Ca measured | regime | reference | S_bt | D (box) | trapped | fingers | Re | steps | wall (s) | status |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     let mut agree = 0;

@@ -1,0 +1,138 @@
+//! The drainage scenario of issue 8 end to end, on a reduced micromodel (1 × 2 posts of the
+//! scaled Zhang subdomain of `configs/drainage.toml`, ~2.5k particles, Ca = 1e-2, M = 1):
+//! the run stops itself at breakthrough plus the margin, and what it reports agrees with the
+//! physics that holds whatever the pattern:
+//!
+//! * mass balance of the inlet: the capillary number measured from the invading volume
+//!   (particles × 1/n0 over φ × width × t_bt) equals the requested one within 3 %;
+//! * volume balance at breakthrough: the raster saturation of the porous region, times its pore
+//!   volume, cannot exceed the injected volume Q t_bt (the rest sits in the inlet manifold);
+//! * the drainage series is causal: the injected pore volumes grow linearly in time (constant
+//!   rate) and the saturation never exceeds them;
+//! * every reported observable is in its physical range, and the regime is one of the four.
+
+mod common;
+
+use pfsph::cli::{RunOptions, RunStatus, run_scene};
+
+fn reduced_scene() -> String {
+    let text = std::fs::read_to_string(common::config("drainage.toml")).expect("drainage.toml");
+    let mut out = String::new();
+    let mut replaced = 0;
+    for line in text.lines() {
+        let l = if line.starts_with("rows = ") {
+            replaced += 1;
+            "rows = 1".to_string()
+        } else if line.starts_with("cols = ") {
+            replaced += 1;
+            "cols = 2".to_string()
+        } else if line.starts_with("name = \"drainage\"") {
+            replaced += 1;
+            "name = \"drainage_reduced\"".to_string()
+        } else {
+            line.to_string()
+        };
+        out.push_str(&l);
+        out.push('\n');
+    }
+    assert_eq!(replaced, 3, "configs/drainage.toml changed shape");
+    out
+}
+
+#[test]
+fn reduced_drainage_stops_at_breakthrough_with_consistent_balances() {
+    let dir = common::out_dir("drainage_reduced");
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene_path = dir.join("scene_in.toml");
+    std::fs::write(&scene_path, reduced_scene()).unwrap();
+    let loaded = pfsph::io::scene::load(&scene_path).expect("scene loads");
+    let out = dir.join("out");
+    let summary = run_scene(
+        &loaded,
+        &RunOptions {
+            out: out.clone(),
+            quiet: true,
+            ..Default::default()
+        },
+    )
+    .expect("run succeeds");
+    assert_eq!(summary.status, RunStatus::Completed, "{:?}", summary.error);
+    for f in [
+        "drainage.csv",
+        "pattern.png",
+        "summary.json",
+        "snapshots.h5",
+    ] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    let d = summary.drainage.as_ref().expect("drainage summary");
+    let t_bt = d.breakthrough_time.expect("breakthrough reached");
+    assert!(
+        t_bt > 0.0 && t_bt < summary.time,
+        "t_bt {t_bt}, end {}",
+        summary.time
+    );
+    // Stopped by the breakthrough margin, not by time.end: end ≈ 1.1 t_bt.
+    assert!(
+        (summary.time / t_bt - 1.1).abs() < 0.02,
+        "end {} vs 1.1 t_bt {}",
+        summary.time,
+        1.1 * t_bt
+    );
+
+    // Mass balance of the inlet.
+    let rel = (d.ca_measured / d.ca_requested - 1.0).abs();
+    assert!(
+        rel < 0.03,
+        "Ca measured {} vs requested {} ({:.2} %)",
+        d.ca_measured,
+        d.ca_requested,
+        100.0 * rel
+    );
+    assert!((d.m - 1.0).abs() < 1e-12);
+    assert!(d.reynolds > 1.0 && d.reynolds < 10.0, "Re {}", d.reynolds);
+
+    // Observables at breakthrough in range.
+    let b = d
+        .at_breakthrough
+        .as_ref()
+        .expect("analysis at breakthrough");
+    assert!(b.breakthrough);
+    assert!(
+        b.saturation > 0.3 && b.saturation < 0.95,
+        "S_bt {}",
+        b.saturation
+    );
+    assert!((0.0..1.0).contains(&b.trapped_fraction));
+    assert!(b.swept_saturation >= b.saturation - 1e-12);
+    let regime = serde_json::to_value(b.regime).unwrap();
+    assert!(
+        [
+            "viscous_fingering",
+            "capillary_fingering",
+            "stable",
+            "crossover"
+        ]
+        .contains(&regime.as_str().unwrap_or("")),
+        "regime {regime}"
+    );
+
+    // The series: constant-rate injection and saturation bounded by what was injected.
+    let csv = std::fs::read_to_string(out.join("drainage.csv")).unwrap();
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert!(rows.len() >= 5, "{} rows", rows.len());
+    let rate: Vec<f64> = rows.iter().map(|r| r[9] / r[0]).collect();
+    let mean = rate.iter().sum::<f64>() / rate.len() as f64;
+    for (r, q) in rows.iter().zip(&rate) {
+        assert!(
+            (q / mean - 1.0).abs() < 0.05,
+            "injection rate {q} PV/s at t = {} vs mean {mean}",
+            r[0]
+        );
+        assert!(r[1] <= r[9] + 1e-9, "S {} > injected PV {}", r[1], r[9]);
+    }
+}
