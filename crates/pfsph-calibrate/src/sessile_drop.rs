@@ -476,3 +476,170 @@ pub fn measure_contact_angle(
             + (hi.particles as f64) * hi.steps as f64,
     })
 }
+
+/// A circular cap on a flat wall: the circle (centre height relative to the wall surface,
+/// radius, both in m) whose part above the wall has area `area` (m², per unit depth) and
+/// meets the wall at `cap_angle_deg` measured through the drop (0 < α ≤ 180°):
+/// A = R²(α − sin α cos α), centre at −R cos α from the wall.
+pub fn cap_circle(cap_angle_deg: f64, area: f64) -> Result<(f64, f64), CalibrateError> {
+    if !(cap_angle_deg.is_finite() && cap_angle_deg > 0.0 && cap_angle_deg <= 180.0) {
+        return Err(CalibrateError::ContactAngle(cap_angle_deg));
+    }
+    if !(area.is_finite() && area > 0.0) {
+        return Err(CalibrateError::Option {
+            name: "area",
+            value: format!("{area}"),
+            expected: "a finite, positive drop area",
+        });
+    }
+    let a = cap_angle_deg.to_radians();
+    let r = (area / (a - a.sin() * a.cos())).sqrt();
+    Ok((-r * a.cos(), r))
+}
+
+/// The two-drop sessile scene for a target angle, as TOML text derived from a template
+/// scene such as `configs/contact_angle.toml` (one `[interface]` with `theta_deg`, two
+/// `[[fluid]]` tables, the wetting one first, `[[region]]` tables followed by `[time]`, one
+/// `[[validation]]` of kind `contact_angle`, the wall surface at y = domain.min[1] = 0).
+/// `theta_deg` is set; the regions are replaced by two drops of area π R_eq² started at
+/// θ − `offset_deg` (centred at x = `centres[0]`) and θ + `offset_deg` (at `centres[1]`).
+/// The drop is the phase that beads up: the non-wetting fluid for θ ≤ 90° (cap angle
+/// 180° − θ through it), else the wetting one (cap angle θ), and then the fluid tables are
+/// swapped so that the surrounding fluid is the scene's first (the background) fluid.
+pub fn sessile_scene_text(
+    template: &str,
+    theta_deg: f64,
+    offset_deg: f64,
+    equivalent_radius: f64,
+    centres: [f64; 2],
+) -> Result<String, CalibrateError> {
+    let bad = |why: &str| CalibrateError::Option {
+        name: "template",
+        value: why.to_string(),
+        expected: "a contact-angle scene like configs/contact_angle.toml",
+    };
+    if !(theta_deg.is_finite() && (0.0..=180.0).contains(&theta_deg)) {
+        return Err(CalibrateError::ContactAngle(theta_deg));
+    }
+    let first_region = template
+        .find("[[region]]")
+        .ok_or_else(|| bad("no [[region]]"))?;
+    let time = template[first_region..]
+        .find("[time]")
+        .ok_or_else(|| bad("no [time] after the regions"))?
+        + first_region;
+    let mut head = template[..first_region].to_string();
+    let mut tail = template[time..].to_string();
+    // theta_deg = … in [interface].
+    let key = "theta_deg = ";
+    let at = head.find(key).ok_or_else(|| bad("no theta_deg"))? + key.len();
+    let end = head[at..]
+        .find(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-' || c == '+' || c == 'e'))
+        .map_or(head.len(), |k| k + at);
+    head.replace_range(at..end, &format!("{theta_deg:?}"));
+    // Fluid names, in order.
+    let fluids: Vec<(usize, usize)> = {
+        let starts: Vec<usize> = head.match_indices("[[fluid]]").map(|(k, _)| k).collect();
+        if starts.len() != 2 {
+            return Err(bad("not exactly two [[fluid]] tables"));
+        }
+        let iface = head
+            .find("[interface]")
+            .ok_or_else(|| bad("no [interface]"))?;
+        vec![(starts[0], starts[1]), (starts[1], iface)]
+    };
+    let name_of = |block: &str| -> Result<String, CalibrateError> {
+        let k = block
+            .find("name = \"")
+            .ok_or_else(|| bad("fluid without name"))?
+            + 8;
+        let e = block[k..].find('"').ok_or_else(|| bad("fluid name"))? + k;
+        Ok(block[k..e].to_string())
+    };
+    let (wetting, nonwetting) = (
+        name_of(&head[fluids[0].0..fluids[0].1])?,
+        name_of(&head[fluids[1].0..fluids[1].1])?,
+    );
+    let area = std::f64::consts::PI * equivalent_radius * equivalent_radius;
+    let drop = if theta_deg <= 90.0 {
+        nonwetting.clone()
+    } else {
+        wetting.clone()
+    };
+    let mut regions = String::new();
+    for (k, (start, x)) in [
+        (theta_deg - offset_deg, centres[0]),
+        (theta_deg + offset_deg, centres[1]),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let start = start.clamp(1.0, 179.0);
+        let cap = if theta_deg <= 90.0 {
+            180.0 - start
+        } else {
+            start
+        };
+        let (yc, r) = cap_circle(cap, area)?;
+        regions.push_str(&format!(
+            "[[region]]                  # drop {}: started at θ = {start}°\nfluid = \"{drop}\"\nshape = \"circle\"\ncenter = [{x:.6e}, {yc:.6e}]\nradius = {r:.6e}\n\n",
+            k + 1
+        ));
+    }
+    if theta_deg > 90.0 {
+        // Surrounding fluid first: swap the two fluid tables.
+        let a = head[fluids[0].0..fluids[0].1].to_string();
+        let b = head[fluids[1].0..fluids[1].1].to_string();
+        head = format!("{}{}{}{}", &head[..fluids[0].0], b, a, &head[fluids[1].1..]);
+        tail = tail.replace(
+            &format!("drop = \"{nonwetting}\""),
+            &format!("drop = \"{wetting}\""),
+        );
+    }
+    Ok(format!("{head}{regions}{tail}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cap_circle_has_the_area_and_the_angle() {
+        for alpha in [15.0f64, 60.0, 90.0, 135.0, 165.0] {
+            let area = 3.0e-8;
+            let (yc, r) = cap_circle(alpha, area).unwrap();
+            let a = alpha.to_radians();
+            assert!((r * r * (a - a.sin() * a.cos()) - area).abs() < 1e-12 * area);
+            // The circle meets y = 0 where the tangent makes α with the wall: cos α = −yc/R.
+            assert!((-yc / r - a.cos()).abs() < 1e-12);
+        }
+        assert!(cap_circle(0.0, 1.0).is_err());
+        assert!(cap_circle(60.0, -1.0).is_err());
+    }
+
+    #[test]
+    fn scene_text_reproduces_the_shipped_scene_and_mirrors_above_90() {
+        let template = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../configs/contact_angle.toml"
+        ))
+        .unwrap();
+        let t60 = sessile_scene_text(&template, 60.0, 15.0, 1.0e-4, [2.4e-4, 7.2e-4]).unwrap();
+        // The shipped scene's drops (θ = 45° and 75° starts), to its 7 digits.
+        assert!(t60.contains("center = [2.400000e-4, 7.415937e-5]\nradius = 1.048772e-4"));
+        assert!(t60.contains("center = [7.200000e-4, 3.178840e-5]\nradius = 1.228209e-4"));
+        assert!(t60.contains("theta_deg = 60.0"));
+        assert!(t60.contains("drop = \"oil\""));
+        // Above 90° the water beads up: water drops, oil listed first (the background).
+        let t120 = sessile_scene_text(&template, 120.0, 15.0, 1.0e-4, [2.4e-4, 7.2e-4]).unwrap();
+        assert!(t120.contains("theta_deg = 120.0"));
+        assert!(t120.contains("drop = \"water\"") && !t120.contains("drop = \"oil\""));
+        assert!(t120.find("name = \"oil\"").unwrap() < t120.find("name = \"water\"").unwrap());
+        assert_eq!(t120.matches("fluid = \"water\"").count(), 2);
+        // θ = 120° starts at 105° and 135° through the water: the caps of the 75° and 45°
+        // oil drops of θ = 60°, in the other order.
+        assert!(t120.contains("center = [2.400000e-4, 3.178840e-5]\nradius = 1.228209e-4"));
+        assert!(sessile_scene_text(&template, 190.0, 15.0, 1.0e-4, [0.0, 1.0]).is_err());
+        assert!(sessile_scene_text("no regions", 60.0, 15.0, 1.0e-4, [0.0, 1.0]).is_err());
+    }
+}

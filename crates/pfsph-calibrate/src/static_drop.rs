@@ -283,7 +283,8 @@ pub fn pressure_jump<const D: usize>(solver: &Solver<D>) -> Result<PressureJump,
         inner_count: cnt[0],
         outer_count: cnt[1],
         misplaced,
-        interface_width_h: interface_width(&dist, &p.phase, &p.kind, radius, h, cfg.dx) / h,
+        interface_width_h: interface_width(&dist, &p.phase, &p.kind, NONWETTING, radius, h, cfg.dx)
+            / h,
     })
 }
 
@@ -296,8 +297,19 @@ fn radius_from_count<const D: usize>(count: usize, n: f64) -> f64 {
     }
 }
 
-/// 10–90 % width of the non-wetting fraction in radial bins of Δx/2 around R (m).
-fn interface_width(dist: &[f64], phase: &[u8], kind: &[Kind], radius: f64, h: f64, dx: f64) -> f64 {
+/// 10–90 % width (m) of the fraction of `drop_phase` particles in radial bins of Δx/2
+/// around R: `dist` holds every particle's distance from the drop centre. The width runs
+/// from the outermost bin still ≥ 90 % drop phase to the innermost bin already ≤ 10 %
+/// (0 when the profile drops from above 90 % to below 10 % within one bin).
+pub fn interface_width(
+    dist: &[f64],
+    phase: &[u8],
+    kind: &[Kind],
+    drop_phase: u8,
+    radius: f64,
+    h: f64,
+    dx: f64,
+) -> f64 {
     let bin = 0.5 * dx;
     let lo = radius - 2.0 * h;
     let nb = ((4.0 * h) / bin).ceil() as usize;
@@ -310,7 +322,7 @@ fn interface_width(dist: &[f64], phase: &[u8], kind: &[Kind], radius: f64, h: f6
         let b = ((dist[i] - lo) / bin) as usize;
         if b < nb {
             tot[b] += 1;
-            if phase[i] == NONWETTING {
+            if phase[i] == drop_phase {
                 nw[b] += 1;
             }
         }

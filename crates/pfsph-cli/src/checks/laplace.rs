@@ -1,19 +1,32 @@
 //! Static-drop check (Laplace 1806; Tartakovsky & Meakin 2005). The scene holds one or more
-//! drops of the non-wetting fluid in the wetting one (periodic box). At the end each drop is
-//! found (clusters of non-wetting particles), its equivalent radius R_k = √(N_k/(π n_in))
-//! (2D) or ∛(3N_k/(4π n_in)) (3D) and the jump of the mechanical pressure (EOS pressure +
-//! pair-wise virial, pfsph-calibrate's `particle_pressures`) between its bulk (r < R_k − h)
-//! and the common outer bulk (farther than R + h from every drop) are measured. With at least
-//! two radii, σ is the slope of ΔP against 1/R (2D; 2σ in 3D) and R² is reported; with one
-//! drop, σ = ΔP·R. The jumps and radii are averaged over the samples of the second half of
-//! the run (the spurious currents make single snapshots noisy). Also: the spurious currents Ca = max μ|v|/σ, sampled 40 times over the run,
-//! must stay below the bound over the second half and not grow over the last quarter; no
-//! particle may end up more than h on the wrong side of an interface.
+//! drops of the non-wetting fluid in the wetting one (periodic box). At each sample each drop
+//! is found (clusters of non-wetting particles), its equivalent radius R_k = √(N_k/(π n_in))
+//! (2D) or ∛(3N_k/(4π n_in)) (3D) and the jump of two pressure estimators between its bulk
+//! (r < R_k − h) and the common outer bulk (farther than R + h from every drop) measured:
+//!
+//! * the **mechanical pressure** (EOS pressure + pair-wise virial, pfsph-calibrate's
+//!   `particle_pressures`), the pressure whose jump Laplace's law is about (DESIGN § 2). It
+//!   is the estimator σ is checked with;
+//! * the **EOS pressure** alone, which shows the same jump when s_nn = s_ww and both fluids
+//!   have the same number density (the bulk virial is then equal on both sides), checked as
+//!   a cross-estimate.
+//!
+//! The first half of the run is the relaxation; the jumps, radii and interface widths are
+//! averaged over the samples of the second half (the spurious currents make single
+//! snapshots noisy). With at least two radii, σ is the slope of ΔP against 1/R (2D; 2σ in 3D)
+//! and R² is reported; with one drop, σ = ΔP·R. Spurious currents Ca = max μ|v|/σ are sampled
+//! 40 times over the run: over the second half the largest must stay below the bound, and the
+//! growth factor of a log-linear fit of Ca against time over the second half must not exceed
+//! 1 (not growing after relaxation). Immiscibility: at every sample, no particle may be more
+//! than h on the wrong side of an interface (largest count over the run reported); the
+//! interface thickness is the 10–90 % width of each drop's radial phase-fraction profile, in
+//! units of h. (After `--resume` the pressure and immiscibility samples restart: only the
+//! Ca history is checkpointed.)
 
 use super::{Check, ValidationEntry};
 use pfsph_calibrate::line_fit::fit_line;
 use pfsph_calibrate::mechanical_pressure::particle_pressures;
-use pfsph_calibrate::static_drop::capillary_number;
+use pfsph_calibrate::static_drop::{capillary_number, interface_width};
 use pfsph_core::particles::{Kind, Vector};
 use pfsph_core::solver::Solver;
 use std::f64::consts::PI;
@@ -28,6 +41,8 @@ pub struct LaplaceCheck {
     times: Vec<f64>,
     samples: Vec<(f64, f64)>,
     jumps: Vec<DropSet>,
+    /// Largest misplaced count over all samples.
+    misplaced_max: usize,
 }
 
 /// Number of spurious-current samples over the run.
@@ -42,6 +57,8 @@ pub struct Drop {
     pub dp: f64,
     /// EOS pressure jump (Pa).
     pub dp_eos: f64,
+    /// 10–90 % interface width (m).
+    pub width: f64,
 }
 
 /// Drops and immiscibility of a static-drop state.
@@ -68,6 +85,7 @@ impl LaplaceCheck {
             times,
             samples: Vec::new(),
             jumps: Vec::new(),
+            misplaced_max: 0,
         }
     }
 
@@ -86,11 +104,12 @@ impl LaplaceCheck {
                 radius: same.iter().map(|d| d.drops[i].radius).sum::<f64>() / k,
                 dp: same.iter().map(|d| d.drops[i].dp).sum::<f64>() / k,
                 dp_eos: same.iter().map(|d| d.drops[i].dp_eos).sum::<f64>() / k,
+                width: same.iter().map(|d| d.drops[i].width).sum::<f64>() / k,
             })
             .collect();
         Some(DropSet {
             drops,
-            misplaced: last.misplaced,
+            misplaced: same.iter().map(|d| d.misplaced).max().unwrap_or(0),
         })
     }
 
@@ -102,6 +121,23 @@ impl LaplaceCheck {
             })
             .map(|(_, c)| *c)
             .fold(0.0, f64::max)
+    }
+
+    /// exp(b·T) of the least-squares line ln Ca = a + b t through the samples of the second
+    /// half (T its duration): the factor by which the fitted spurious currents grow (> 1) or
+    /// decay (< 1) over the window.
+    fn ca_growth(&self) -> f64 {
+        let late: Vec<(f64, f64)> = self
+            .samples
+            .iter()
+            .filter(|(t, c)| *t > 0.5 * self.end * (1.0 + 1e-12) && *c > 0.0)
+            .map(|(t, c)| (*t, c.ln()))
+            .collect();
+        let (t, l): (Vec<f64>, Vec<f64>) = late.into_iter().unzip();
+        match fit_line(&t, &l) {
+            Ok(f) => (f.slope * (t[t.len() - 1] - t[0])).exp(),
+            Err(_) => f64::NAN,
+        }
     }
 
     /// Find the drops and their pressure jumps.
@@ -228,10 +264,13 @@ impl LaplaceCheck {
                 .iter()
                 .filter(|&&i| p.phase[i] != self.drop_phase)
                 .count();
+            let d_all: Vec<f64> = (0..p.len()).map(|i| dist(i, c)).collect();
+            let width = interface_width(&d_all, &p.phase, &p.kind, self.drop_phase, radius, h, dx);
             drops.push(Drop {
                 radius,
                 dp: m - out_mech,
                 dp_eos: e - out_eos,
+                width,
             });
         }
         // Drop particles far outside every drop.
@@ -255,10 +294,11 @@ impl<const D: usize> Check<D> for LaplaceCheck {
     fn sample(&mut self, solver: &Solver<D>) {
         self.samples
             .push((solver.time(), capillary_number(solver, self.sigma)));
-        if solver.time() > 0.5 * self.end * (1.0 + 1e-12)
-            && let Ok(set) = self.drops(solver)
-        {
-            self.jumps.push(set);
+        if let Ok(set) = self.drops(solver) {
+            self.misplaced_max = self.misplaced_max.max(set.misplaced);
+            if solver.time() > 0.5 * self.end * (1.0 + 1e-12) {
+                self.jumps.push(set);
+            }
         }
     }
 
@@ -266,9 +306,12 @@ impl<const D: usize> Check<D> for LaplaceCheck {
         let mut out = Vec::new();
         let factor = if D == 3 { 0.5 } else { 1.0 };
         let tol = self.tolerance * self.sigma;
+        let h = solver.config().h;
         let measured = match self.averaged() {
             Some(set) => Ok(set),
-            None => self.drops(solver),
+            None => self.drops(solver).inspect(|set| {
+                self.misplaced_max = self.misplaced_max.max(set.misplaced);
+            }),
         };
         match measured {
             Ok(set) => {
@@ -287,28 +330,34 @@ impl<const D: usize> Check<D> for LaplaceCheck {
                     match (fit_line(&x, &y), fit_line(&x, &ye)) {
                         (Ok(f), Ok(fe)) => {
                             out.push(ValidationEntry::new(
-                                format!("laplace: σ = slope of ΔP against 1/R over {} radii (N/m, mechanical pressure)", x.len()),
+                                format!("laplace: σ = slope of the mechanical-pressure jump against 1/R over {} radii (N/m)", x.len()),
                                 f.slope,
                                 self.sigma,
                                 tol,
                             ));
                             out.push(ValidationEntry::new(
-                                "laplace: R² of the ΔP–1/R fit (≥ 0.99)",
+                                "laplace: R² of the mechanical ΔP–1/R fit (≥ 0.99)",
                                 f.r_squared,
                                 1.0,
                                 0.01,
                             ));
                             out.push(ValidationEntry::new(
-                                "laplace: intercept of the ΔP–1/R fit in units of σ/h (informative)",
-                                f.intercept * solver.config().h / self.sigma,
+                                "laplace: intercept of the mechanical ΔP–1/R fit in units of σ/h (Laplace: 0)",
+                                f.intercept * h / self.sigma,
                                 0.0,
                                 0.1,
                             ));
                             out.push(ValidationEntry::new(
-                                "laplace: σ = slope of the EOS-pressure jump against 1/R (N/m)",
+                                "laplace: σ = slope of the EOS-pressure jump against 1/R (N/m, cross-estimate)",
                                 fe.slope,
                                 self.sigma,
                                 tol,
+                            ));
+                            out.push(ValidationEntry::new(
+                                "laplace: R² of the EOS ΔP–1/R fit (≥ 0.99)",
+                                fe.r_squared,
+                                1.0,
+                                0.01,
                             ));
                         }
                         (Err(e), _) | (_, Err(e)) => out.push(ValidationEntry::new(
@@ -319,11 +368,12 @@ impl<const D: usize> Check<D> for LaplaceCheck {
                         )),
                     }
                 }
+                let width = set.drops.iter().map(|d| d.width).fold(0.0, f64::max);
                 out.push(ValidationEntry::new(
-                    "immiscibility: particles more than h on the wrong side of an interface",
-                    set.misplaced as f64,
+                    "immiscibility: interface thickness, largest 10–90 % width of the drops' phase-fraction profiles (units of h, ≤ 1)",
+                    width / h,
                     0.0,
-                    0.0,
+                    1.0,
                 ));
             }
             Err(e) => out.push(ValidationEntry::new(
@@ -334,18 +384,28 @@ impl<const D: usize> Check<D> for LaplaceCheck {
             )),
         }
         out.push(ValidationEntry::new(
+            "immiscibility: particles more than h on the wrong side of an interface (largest count over the samples)",
+            self.misplaced_max as f64,
+            0.0,
+            0.0,
+        ));
+        out.push(ValidationEntry::new(
             "spurious currents: max μ|v|/σ over the second half of the run",
             self.max_ca_between(0.5, 1.0),
             0.0,
             self.max_ca,
         ));
-        let third = self.max_ca_between(0.5, 0.75);
-        let last = self.max_ca_between(0.75, 1.0);
         out.push(ValidationEntry::new(
-            "spurious currents: growth, max Ca over the last quarter / over the third quarter (≤ 1)",
-            if third > 0.0 { last / third } else { f64::NAN },
+            "spurious currents: growth factor of μ|v|max/σ over the second half (log-linear fit, ≤ 1: not growing)",
+            self.ca_growth(),
             0.0,
             1.0,
+        ));
+        out.push(ValidationEntry::new(
+            "spurious currents: μ|v|max/σ at the end",
+            self.samples.last().map_or(f64::NAN, |s| s.1),
+            0.0,
+            self.max_ca,
         ));
         out
     }
