@@ -31,7 +31,10 @@ fn check(r: Result<pfsph_geometry::PixelMask, GeometryError>) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(512))]
+    // 512 cases per property, or `PROPTEST_CASES` (a longer campaign on demand).
+    #![proptest_config(ProptestConfig::with_cases(
+        std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(512)
+    ))]
 
     #[test]
     fn arbitrary_bytes_never_panic(bytes in proptest::collection::vec(any::<u8>(), 0..2048), px in any::<f64>()) {

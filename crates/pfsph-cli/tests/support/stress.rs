@@ -61,6 +61,9 @@ pub struct Case {
     pub note: String,
     /// Threads to run with (`--threads`), if fixed.
     pub threads: Option<usize>,
+    /// A known defect this case shows (it is reported, and the quick tier checks that it
+    /// still shows, so that a fix is noticed and the manifest updated).
+    pub known_issue: Option<String>,
 }
 
 /// The folder of the fixtures.
@@ -143,6 +146,7 @@ pub fn parse_cases(doc: &Value, origin: &str) -> Result<Vec<Case>, String> {
             checks,
             note: c["note"].as_str().unwrap_or("").to_string(),
             threads: c["threads"].as_u64().map(|t| t as usize),
+            known_issue: c["known_issue"].as_str().map(str::to_string),
         });
     }
     Ok(cases)
@@ -513,7 +517,7 @@ pub fn binding_limit(case: &Case, summary: &Value, series: &Series) -> String {
     let speed = series.col("max_speed");
     let (mut na, mut nv, mut nf) = (0usize, 0usize, 0usize);
     for (k, (&dt, &v)) in dt.iter().zip(speed).enumerate() {
-        if k == 0 || !(dt > 0.0) {
+        if k == 0 || dt.is_nan() || dt <= 0.0 {
             continue; // the first row is t = 0, before any step
         }
         let a = ca * h / (c + v);
@@ -710,12 +714,34 @@ pub fn evaluate(
                 .filter(|(t, _)| **t >= from)
                 .map(|(_, e)| *e)
                 .fold(0.0, f64::max);
-            (
-                format!(
-                    "KE max {e:.2e} (t ≥ {from:.0e} s) ≤ Poiseuille bound {bound:.2e} J/m (+{tol})"
-                ),
-                within(e, bound * (1.0 + tol)),
-            )
+            // A run that ends before `from` has not been checked at all.
+            let rows_after = time.iter().filter(|t| **t >= from).count();
+            let mut what = format!(
+                "KE max {e:.2e} (t ≥ {from:.0e} s) ≤ Poiseuille bound {bound:.2e} J/m (+{tol})"
+            );
+            let mut ok = within(e, bound * (1.0 + tol)) && rows_after >= 2;
+            if rows_after < 2 {
+                let _ = write!(what, " (the run ends before t = {from:.0e} s: not checked)");
+            }
+            // With identical fluids the flat interface changes nothing: the flow is start-up
+            // Poiseuille flow, known exactly at every time, so KE must also follow it (a flow
+            // pinned by spurious forces has far less).
+            let same = param(case, "RHO_W") == param(case, "RHO_N")
+                && param(case, "MU_W") == param(case, "MU_N");
+            if let (Some(exact_tol), true) = (check["exact_tol"].as_f64(), same) {
+                let worst = time
+                    .iter()
+                    .zip(ke)
+                    .filter(|(t, _)| **t >= from && **t > 0.0)
+                    .map(|(t, e)| (e / poiseuille_startup_ke(g, rho, nu, w, lx, *t) - 1.0).abs())
+                    .fold(0.0, f64::max);
+                let _ = write!(
+                    what,
+                    "; |KE / KE_start-up − 1| {worst:.1e} ≤ {exact_tol} for t ≥ {from:.0e} s"
+                );
+                ok &= within(worst, exact_tol);
+            }
+            (what, ok)
         }
         "ke_decays" => {
             // The relaxation is dissipative: the last KE is below `fraction` of the peak.
@@ -756,7 +782,11 @@ pub fn evaluate(
             )
         }
         "validation" => {
-            let ok = summary["all_passed"].as_bool() == Some(true);
+            // At least one analytical check must have run: `all_passed` is true for none.
+            let ok = summary["all_passed"].as_bool() == Some(true)
+                && summary["validation"]
+                    .as_array()
+                    .is_some_and(|v| !v.is_empty());
             let worst = summary["validation"]
                 .as_array()
                 .map(|v| {
@@ -778,4 +808,25 @@ pub fn evaluate(
         }
         other => return Err(format!("case {}: unknown check {other:?}", case.name)),
     })
+}
+
+/// Kinetic energy (per unit depth) of start-up plane Poiseuille flow: fluid at rest at t = 0
+/// between no-slip walls `w` apart, periodic length `lx`, driven by the body force g:
+/// u(y, t) = g y (w − y) / 2ν − Σ_{n odd} 4 g w² / (ν π³ n³) sin(nπy/w) exp(−n²π²νt/w²).
+pub fn poiseuille_startup_ke(g: f64, rho: f64, nu: f64, w: f64, lx: f64, t: f64) -> f64 {
+    let pi = std::f64::consts::PI;
+    let n_y = 400;
+    let mut integral = 0.0;
+    for k in 0..n_y {
+        let y = (k as f64 + 0.5) / n_y as f64 * w;
+        let mut u = g / (2.0 * nu) * y * (w - y);
+        for n in (1..80).step_by(2) {
+            let n = n as f64;
+            u -= 4.0 * g * w * w / (nu * pi.powi(3) * n.powi(3))
+                * (n * pi * y / w).sin()
+                * (-(n * pi).powi(2) * nu * t / (w * w)).exp();
+        }
+        integral += u * u * w / n_y as f64;
+    }
+    0.5 * rho * lx * integral
 }

@@ -418,10 +418,15 @@ impl<const D: usize> Hdf5Series<D> {
         let h5 = self.h5.clone();
         let result = (|| {
             let file = open_for_append(&h5)?;
-            for &step in dropped {
+            let deleted = dropped.iter().try_for_each(|&step| {
                 let name = step_name(step);
                 file.delete_group(&name)
-                    .map_err(|e| OutputError::hdf5(&h5, format!("delete group {name}"), e))?;
+                    .map_err(|e| OutputError::hdf5(&h5, format!("delete group {name}"), e))
+            });
+            if let Err(e) = deleted {
+                // Rolled back by `finish`; an implicit drop would report a corrupt file.
+                let _ = file.close_no_sync();
+                return Err(e);
             }
             close(file, &h5, self.options.durable)?;
             kept.committed_len = file_len(&h5)?;
@@ -551,8 +556,6 @@ impl<const D: usize> Hdf5Series<D> {
         snap: &SnapshotView<'_, D>,
         new_count: bool,
     ) -> Result<(Vec<Range<u64>>, Option<Vec<Range<u64>>>, u64), OutputError> {
-        let n = snap.len();
-        let name = step_name(snap.step);
         let mut s = Session {
             file: open_for_append(&self.h5)?,
             path: &self.h5,
@@ -560,6 +563,32 @@ impl<const D: usize> Hdf5Series<D> {
             ranges: Vec::new(),
             data_bytes: 0,
         };
+        match Self::write_step_data(&mut s, snap, new_count) {
+            Ok((step_ranges, connectivity_ranges)) => {
+                let data_bytes = s.data_bytes;
+                close(s.file, &self.h5, self.options.durable)?;
+                Ok((step_ranges, connectivity_ranges, data_bytes))
+            }
+            Err(e) => {
+                // Close explicitly and drop the close error: the append is rolled back from
+                // its journal by the caller, and an implicit drop would print rust-hdf5's
+                // "the file may be incomplete or corrupt" although it will not be.
+                let _ = s.file.close_no_sync();
+                Err(e)
+            }
+        }
+    }
+
+    /// The datasets of one step, written in session `s`; returns the raw-data ranges of the
+    /// step and of a new connectivity dataset.
+    #[allow(clippy::type_complexity)]
+    fn write_step_data(
+        s: &mut Session<'_>,
+        snap: &SnapshotView<'_, D>,
+        new_count: bool,
+    ) -> Result<(Vec<Range<u64>>, Option<Vec<Range<u64>>>), OutputError> {
+        let n = snap.len();
+        let name = step_name(snap.step);
         let group = s
             .file
             .create_group(&name)
@@ -608,9 +637,7 @@ impl<const D: usize> Hdf5Series<D> {
         } else {
             None
         };
-        let data_bytes = s.data_bytes;
-        close(s.file, &self.h5, self.options.durable)?;
-        Ok((step_ranges, connectivity_ranges, data_bytes))
+        Ok((step_ranges, connectivity_ranges))
     }
 
     fn write_xdmf(&self) -> Result<(), OutputError> {
