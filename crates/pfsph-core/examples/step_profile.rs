@@ -1,26 +1,101 @@
-//! Steps a 2D channel (single- or two-phase) for profiling:
-//! `step_profile <nx> <ny> <steps> [two_phase]`.
+//! Steps a benchmark scene for profiling and paired A/B timing of pass options:
+//!
+//! `step_profile <scene> <size> <steps> [variant ...]`
+//!
+//! scene: `channel` (one fluid), `channel_forced` (the same through the two-phase path),
+//! `channel2` (two fluids), `drop`, `drop_solid`; size: particles across (the channel is
+//! size × size fluid, the drop box size × size). Each variant is a comma list of
+//! `cells1|cells2|cells3`, `branchy|branchless`, `blocked|scalar|generic` (default: the
+//! solver's defaults). The variants run interleaved step by step on identical scenes and the
+//! median step time of each is printed with its ratio to the first.
+use pfsph_core::physics::{ForceLoop, PassOptions, Scan};
+use pfsph_core::prelude::*;
+use std::time::Instant;
+
+fn build(scene: &str, size: usize) -> Solver<2> {
+    let dx = 1e-5;
+    match scene {
+        "channel" => pfsph_core::scenes::channel_2d(size, size, dx, false).unwrap(),
+        "channel_forced" => {
+            let mut s = pfsph_core::scenes::channel_2d(size, size, dx, false).unwrap();
+            s.set_force_all_terms(true);
+            s
+        }
+        "channel2" => pfsph_core::scenes::channel_2d(size, size, dx, true).unwrap(),
+        "drop" => pfsph_core::scenes::drop_2d(size, dx, false).unwrap(),
+        "drop_solid" => pfsph_core::scenes::drop_2d(size, dx, true).unwrap(),
+        other => panic!("unknown scene {other}"),
+    }
+}
+
+fn options(spec: &str) -> PassOptions {
+    let mut o = PassOptions::default();
+    for part in spec.split(',').filter(|s| !s.is_empty()) {
+        match part {
+            "cells1" => o.cells_per_h = 1,
+            "cells2" => o.cells_per_h = 2,
+            "cells3" => o.cells_per_h = 3,
+            "branchy" => o.scan = Scan::Branchy,
+            "branchless" => o.scan = Scan::Branchless,
+            "blocked" => o.force_loop = ForceLoop::Blocked,
+            "scalar" => o.force_loop = ForceLoop::Scalar,
+            "generic" => o.force_loop = ForceLoop::Generic,
+            "nosimd" => o.simd = false,
+            "default" => {}
+            other => panic!("unknown option {other}"),
+        }
+    }
+    o
+}
+
 fn main() {
     let a: Vec<String> = std::env::args().collect();
-    let nx: usize = a.get(1).and_then(|s| s.parse().ok()).unwrap_or(100);
-    let ny: usize = a.get(2).and_then(|s| s.parse().ok()).unwrap_or(100);
+    let scene = a.get(1).map_or("channel2", String::as_str);
+    let size: usize = a.get(2).and_then(|s| s.parse().ok()).unwrap_or(100);
     let steps: usize = a.get(3).and_then(|s| s.parse().ok()).unwrap_or(20);
-    let two = a.get(4).is_some_and(|s| s == "two_phase");
-    let mut s = pfsph_core::scenes::channel_2d(nx, ny, 1e-5, two).unwrap();
-    let t0 = std::time::Instant::now();
-    for _ in 0..steps {
-        s.step().unwrap();
+    let mut specs: Vec<String> = a.iter().skip(4).cloned().collect();
+    if specs.is_empty() {
+        specs.push("default".into());
     }
-    let wall = t0.elapsed().as_secs_f64();
-    let n = s.particles().len();
-    let t = s.timers();
-    println!(
-        "{n} particles, {steps} steps: {:.3e} particle-steps/s; pairs/particle {:.1}; split ns {:.2} dens {:.2} forces {:.2} integ {:.2} s",
-        (n * steps) as f64 / wall,
-        s.pair_count() as f64 / n as f64,
-        t.neighbour_search.as_secs_f64(),
-        t.density.as_secs_f64(),
-        t.forces.as_secs_f64(),
-        t.integration.as_secs_f64()
-    );
+    let mut solvers: Vec<Solver<2>> = specs
+        .iter()
+        .map(|s| {
+            let mut sol = build(scene, size);
+            sol.set_pass_options(options(s));
+            sol.step().unwrap();
+            sol
+        })
+        .collect();
+    let mut times: Vec<Vec<f64>> = vec![Vec::new(); solvers.len()];
+    for _ in 0..steps {
+        for (s, t) in solvers.iter_mut().zip(times.iter_mut()) {
+            let t0 = Instant::now();
+            s.step().unwrap();
+            t.push(t0.elapsed().as_secs_f64());
+        }
+    }
+    if steps == 0 {
+        return;
+    }
+    let n = solvers[0].particles().len();
+    let pairs = solvers[0].pair_count() as f64 / n as f64;
+    let mut first = 0.0;
+    for (k, (spec, t)) in specs.iter().zip(times.iter_mut()).enumerate() {
+        t.sort_by(f64::total_cmp);
+        let med = t[t.len() / 2];
+        if k == 0 {
+            first = med;
+        }
+        let tm = solvers[k].timers();
+        println!(
+            "{scene} {n} particles ({pairs:.1} pairs each) [{spec}]: median step {:.3} ms, {:.3e} particle-steps/s, ratio {:.3}; split ns {:.2} dens {:.2} forces {:.2} integ {:.2} s",
+            med * 1e3,
+            n as f64 / med,
+            med / first,
+            tm.neighbour_search.as_secs_f64(),
+            tm.density.as_secs_f64(),
+            tm.forces.as_secs_f64(),
+            tm.integration.as_secs_f64()
+        );
+    }
 }

@@ -54,7 +54,7 @@ impl Kind {
 }
 
 /// Structure-of-arrays storage of all particles.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Default, PartialEq)]
 pub struct Particles<const D: usize> {
     /// Positions (m).
     pub pos: Vec<Vector<D>>,
@@ -77,6 +77,39 @@ pub struct Particles<const D: usize> {
     pub kind: Vec<Kind>,
     /// Unique id, stable across reordering, creation and removal.
     pub id: Vec<u64>,
+}
+
+/// Written out so that `clone_from` reuses the target's buffers (the derived `Clone` would
+/// allocate new ones): the solver's in-memory backup is refreshed inside the step loop,
+/// which must not allocate.
+impl<const D: usize> Clone for Particles<D> {
+    fn clone(&self) -> Self {
+        Self {
+            pos: self.pos.clone(),
+            vel: self.vel.clone(),
+            vel_prescribed: self.vel_prescribed.clone(),
+            acc: self.acc.clone(),
+            mass: self.mass.clone(),
+            n: self.n.clone(),
+            p: self.p.clone(),
+            phase: self.phase.clone(),
+            kind: self.kind.clone(),
+            id: self.id.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        self.pos.clone_from(&source.pos);
+        self.vel.clone_from(&source.vel);
+        self.vel_prescribed.clone_from(&source.vel_prescribed);
+        self.acc.clone_from(&source.acc);
+        self.mass.clone_from(&source.mass);
+        self.n.clone_from(&source.n);
+        self.p.clone_from(&source.p);
+        self.phase.clone_from(&source.phase);
+        self.kind.clone_from(&source.kind);
+        self.id.clone_from(&source.id);
+    }
 }
 
 impl<const D: usize> Particles<D> {

@@ -22,10 +22,16 @@ use crate::kernel::{CubicSpline, Kernel, KernelKind, Quintic, WendlandC2};
 use crate::neighbours::{Halo, NeighbourList, SortedCells};
 use crate::particles::{Kind, Particles, Vector};
 use crate::phases::{MAX_PHASES, PhaseTable};
-use crate::physics::CHUNK;
-use crate::physics::momentum::{ForceInputs, ForceParams, ForceStats, accelerations};
-use crate::physics::number_density::{density_and_neighbours, lattice_number_density};
+use crate::physics::momentum::{
+    ForceInputs, ForceParams, ForceStats, PackedParticle, accelerations, accelerations_generic,
+    accelerations_packed,
+};
+use crate::physics::number_density::{
+    density_and_neighbours, density_and_neighbours_branchy, density_and_neighbours_simd,
+    lattice_number_density,
+};
 use crate::physics::wall_extrapolation::{WallInputs, WallParams, WallVelocity, extrapolate};
+use crate::physics::{CHUNK, ForceLoop, PassOptions, Scan};
 use crate::timestep::{DtLimits, TimeStepConfig, time_step};
 use rayon::prelude::*;
 use std::sync::Arc;
@@ -245,6 +251,9 @@ pub struct Solver<const D: usize> {
     list: NeighbourList,
     p_over_n2: Vec<f64>,
     inv_n: Vec<f64>,
+    packed: Vec<PackedParticle<D>>,
+    options: PassOptions,
+    force_all_terms: bool,
     wall_p: Vec<f64>,
     wall_n: Vec<f64>,
     wall_v: Vec<Vector<D>>,
@@ -515,8 +524,11 @@ impl<const D: usize> Solver<D> {
             cells: SortedCells::default(),
             halo: Halo::default(),
             list: NeighbourList::default(),
-            p_over_n2: Vec::with_capacity(cap),
-            inv_n: Vec::with_capacity(cap),
+            p_over_n2: Vec::new(),
+            inv_n: Vec::new(),
+            packed: Vec::with_capacity(cap),
+            options: PassOptions::default(),
+            force_all_terms: false,
             wall_p: Vec::with_capacity(cap),
             wall_n: Vec::with_capacity(cap),
             wall_v: Vec::with_capacity(cap),
@@ -590,6 +602,41 @@ impl<const D: usize> Solver<D> {
     /// Set the body force (m/s²).
     pub fn set_body_force(&mut self, g: Vector<D>) {
         self.cfg.body_force = g;
+    }
+
+    /// How the pair passes run (defaults: the measured fastest).
+    pub fn pass_options(&self) -> PassOptions {
+        self.options
+    }
+
+    /// Choose how the pair passes run (for benchmarks and ablations: every choice gives the
+    /// same physics up to round-off). Takes effect at the next force computation.
+    pub fn set_pass_options(&mut self, options: PassOptions) {
+        self.options = options;
+        self.cells.set_cells_per_h(options.cells_per_h);
+    }
+
+    /// Run the pair-wise and viscous terms even where the scene has none (zero strengths give
+    /// zero forces): the generic two-phase path, for measuring what skipping them saves.
+    pub fn set_force_all_terms(&mut self, on: bool) {
+        self.force_all_terms = on;
+    }
+
+    /// Whether [`Solver::set_force_all_terms`] is on.
+    pub fn forces_all_terms(&self) -> bool {
+        self.force_all_terms
+    }
+
+    /// The neighbour list of the last force computation (rows of the owned particles; indices
+    /// at or beyond the owned count are periodic ghosts).
+    pub fn neighbour_list(&self) -> &NeighbourList {
+        &self.list
+    }
+
+    /// The packed force inputs of the last force computation, owned particles then ghosts
+    /// (the indices of [`Solver::neighbour_list`]).
+    pub fn packed_particles(&self) -> &[PackedParticle<D>] {
+        &self.packed
     }
 
     /// Time spent per part of the step.
@@ -859,14 +906,26 @@ impl<const D: usize> Solver<D> {
         loop {
             self.list.reset(n_owned, stride);
             let p = &mut self.particles;
-            let ok = density_and_neighbours(
-                &kernel,
-                &p.pos,
-                &p.kind,
-                &self.cells,
-                &mut p.n[..n_owned],
-                &mut self.list,
-            );
+            let (pos, kind, n) = (&p.pos, &p.kind, &mut p.n[..n_owned]);
+            let ok = match self.options.scan {
+                Scan::Branchless => density_and_neighbours_simd(
+                    &kernel,
+                    pos,
+                    kind,
+                    &self.cells,
+                    n,
+                    &mut self.list,
+                    self.options.simd,
+                ),
+                Scan::Branchy => density_and_neighbours_branchy(
+                    &kernel,
+                    pos,
+                    kind,
+                    &self.cells,
+                    n,
+                    &mut self.list,
+                ),
+            };
             if ok {
                 break;
             }
@@ -958,28 +1017,59 @@ impl<const D: usize> Solver<D> {
             self.halo.sync_all(&mut self.particles);
         }
 
-        // P/n² and 1/n over all particles.
-        {
+        // Accelerations, dispatched once on the terms the scene has.
+        let pairwise = self.cfg.phases.has_pairwise() || self.force_all_terms;
+        let viscous = self.nu_max > 0.0 || self.force_all_terms;
+        let params = ForceParams {
+            g: self.cfg.body_force,
+            visc: &self.cfg.phases.visc,
+            s: &self.cfg.phases.s,
+        };
+        let list = &self.list;
+        if self.options.force_loop == ForceLoop::Blocked {
+            // Packed force inputs over all particles (owned and ghosts).
+            let p = &self.particles;
+            self.packed.clear();
+            self.packed.resize(p.len(), PackedParticle::default());
+            self.packed
+                .par_chunks_mut(CHUNK)
+                .enumerate()
+                .for_each(|(c, out)| {
+                    let i0 = c * CHUNK;
+                    for (k, o) in out.iter_mut().enumerate() {
+                        let i = i0 + k;
+                        *o = PackedParticle::new(&p.pos[i], &p.vel[i], p.p[i], p.n[i], p.phase[i]);
+                    }
+                });
+            let p = &mut self.particles;
+            let (kind, mass) = (&p.kind[..n_owned], &p.mass[..n_owned]);
+            let acc = &mut p.acc[..n_owned];
+            let packed = &self.packed;
+            let simd = self.options.simd;
+            self.force_stats = match (pairwise, viscous) {
+                (true, true) => accelerations_packed::<K, D, true, true>(
+                    &kernel, &params, packed, kind, mass, list, acc, simd,
+                ),
+                (true, false) => accelerations_packed::<K, D, true, false>(
+                    &kernel, &params, packed, kind, mass, list, acc, simd,
+                ),
+                (false, true) => accelerations_packed::<K, D, false, true>(
+                    &kernel, &params, packed, kind, mass, list, acc, simd,
+                ),
+                (false, false) => accelerations_packed::<K, D, false, false>(
+                    &kernel, &params, packed, kind, mass, list, acc, simd,
+                ),
+            };
+        } else {
+            // P/n² and 1/n over all particles, separate arrays.
             let p = &self.particles;
             self.p_over_n2.clear();
             self.p_over_n2
                 .extend(p.p.iter().zip(&p.n).map(|(&pr, &n)| pr / (n * n)));
             self.inv_n.clear();
             self.inv_n.extend(p.n.iter().map(|&n| 1.0 / n));
-        }
-
-        // Accelerations, dispatched once on the terms the scene has.
-        let pairwise = self.cfg.phases.has_pairwise();
-        let viscous = self.nu_max > 0.0;
-        {
             let p = &mut self.particles;
-            let (acc, rest_acc) = p.acc.split_at_mut(n_owned);
-            let _ = rest_acc;
-            let params = ForceParams {
-                g: self.cfg.body_force,
-                visc: &self.cfg.phases.visc,
-                s: &self.cfg.phases.s,
-            };
+            let acc = &mut p.acc[..n_owned];
             let inp = ForceInputs {
                 pos: &p.pos,
                 vel: &p.vel,
@@ -989,18 +1079,20 @@ impl<const D: usize> Solver<D> {
                 kind: &p.kind,
                 mass: &p.mass[..n_owned],
             };
-            let list = &self.list;
-            self.force_stats = match (pairwise, viscous) {
-                (true, true) => {
+            self.force_stats = match (self.options.force_loop, pairwise, viscous) {
+                (ForceLoop::Generic, _, _) => accelerations_generic::<K, D>(
+                    &kernel, &params, &inp, list, acc, pairwise, viscous,
+                ),
+                (_, true, true) => {
                     accelerations::<K, D, true, true>(&kernel, &params, &inp, list, acc)
                 }
-                (true, false) => {
+                (_, true, false) => {
                     accelerations::<K, D, true, false>(&kernel, &params, &inp, list, acc)
                 }
-                (false, true) => {
+                (_, false, true) => {
                     accelerations::<K, D, false, true>(&kernel, &params, &inp, list, acc)
                 }
-                (false, false) => {
+                (_, false, false) => {
                     accelerations::<K, D, false, false>(&kernel, &params, &inp, list, acc)
                 }
             };

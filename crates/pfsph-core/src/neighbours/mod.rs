@@ -14,4 +14,5 @@ mod sorted_cells;
 pub use cell_list::{CellGrid, CellList};
 pub use halo::Halo;
 pub use neighbour_list::NeighbourList;
-pub use sorted_cells::SortedCells;
+pub(crate) use neighbour_list::SCRATCH_PAD;
+pub use sorted_cells::{DEFAULT_CELLS_PER_H, SortedCells};

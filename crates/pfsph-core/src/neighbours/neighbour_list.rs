@@ -1,6 +1,14 @@
 //! Fixed-stride neighbour list: row i holds the indices j ≠ i with r_ij ≤ h, in the
 //! deterministic order of the cell scan. Built once per step (during the number-density pass)
-//! and reused by every later pair pass of that step.
+//! and reused by every later pair pass of that step (Domínguez, Crespo & Gómez-Gesteira 2011
+//! measure the same reuse as the main saving of a CPU SPH code).
+//!
+//! A row keeps at most `stride − 1` neighbours: the last slot is the landing place of the
+//! branch-free compaction in the scan (every candidate is written at the current count, which
+//! only advances for a neighbour), so a row that reaches `stride` entries counts as an
+//! overflow and the list is rebuilt with a larger stride.
+
+use crate::physics::CHUNK;
 
 /// Neighbour list with a fixed row capacity (`stride`), grown when a row overflows.
 #[derive(Debug, Clone, Default)]
@@ -11,7 +19,13 @@ pub struct NeighbourList {
     pub count: Vec<u32>,
     /// Row-major neighbour indices, `stride` slots per row.
     pub index: Vec<u32>,
+    /// Per-chunk scratch of the scan: squared distances of the row being built
+    /// (`stride + SCRATCH_PAD` per chunk of [`CHUNK`] rows).
+    pub(crate) scratch: Vec<f64>,
 }
+
+/// Extra scratch slots per chunk beyond the stride (room for lane padding).
+pub(crate) const SCRATCH_PAD: usize = 8;
 
 impl NeighbourList {
     /// Make room for `rows` rows of `stride` (keeps allocations when they suffice).
@@ -22,6 +36,10 @@ impl NeighbourList {
         let need = rows * stride;
         if self.index.len() < need {
             self.index.resize(need, 0);
+        }
+        let scratch = rows.div_ceil(CHUNK) * (stride + SCRATCH_PAD);
+        if self.scratch.len() < scratch {
+            self.scratch.resize(scratch, 0.0);
         }
     }
 

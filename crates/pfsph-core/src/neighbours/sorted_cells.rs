@@ -7,6 +7,14 @@
 //!
 //! Reordering every step costs one gather of the particle arrays (O(N), about 100 bytes a
 //! particle) and keeps neighbours close in memory for every pass.
+//!
+//! **Sub-cells.** The cell edge is h/k for `k = cells_per_h` (1, 2 or 3), and a scan visits
+//! the (2k + 1)^D cells around a particle's own: (2k + 1)^(D−1) rows of 2k + 1 consecutive
+//! cells. Candidates then cover an area of ((2k + 1)/k)² h² in 2D: 9h² for k = 1, 6.25h² for
+//! k = 2, 5.4h² for k = 3, against the πh² that holds the neighbours (the half-cell grid of
+//! e.g. Domínguez, Crespo & Gómez-Gesteira 2011, Comput. Phys. Commun. 182, 1980). Smaller
+//! cells mean fewer candidates but more, shorter ranges; `DEFAULT_CELLS_PER_H` is the
+//! measured best (docs/benchmarks.md).
 
 use super::cell_list::{CellGrid, bounding_box};
 use super::halo::Halo;
@@ -15,11 +23,16 @@ use crate::error::CoreError;
 use crate::particles::{Particles, Vector};
 use std::ops::Range;
 
+/// Cells per support radius used unless [`SortedCells::set_cells_per_h`] says otherwise.
+pub const DEFAULT_CELLS_PER_H: usize = 2;
+
 /// See the module documentation.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct SortedCells<const D: usize> {
     /// The grid.
     pub grid: CellGrid<D>,
+    /// Cells per support radius k (cell edge h/k).
+    cells_per_h: usize,
     /// First owned particle of each cell (absolute index), one per cell plus one.
     owned_start: Vec<u32>,
     /// First ghost particle of each cell (absolute index), one per cell plus one.
@@ -31,7 +44,34 @@ pub struct SortedCells<const D: usize> {
     ghost_src: Vec<u32>,
 }
 
+impl<const D: usize> Default for SortedCells<D> {
+    fn default() -> Self {
+        Self {
+            grid: CellGrid::default(),
+            cells_per_h: DEFAULT_CELLS_PER_H,
+            owned_start: Vec::new(),
+            halo_start: Vec::new(),
+            cell: Vec::new(),
+            order: Vec::new(),
+            counts: Vec::new(),
+            cursor: Vec::new(),
+            ghost_src: Vec::new(),
+        }
+    }
+}
+
 impl<const D: usize> SortedCells<D> {
+    /// Cells per support radius k (cell edge h/k): 1, 2 or 3 (clamped). Takes effect at the
+    /// next [`SortedCells::rebuild`].
+    pub fn set_cells_per_h(&mut self, k: usize) {
+        self.cells_per_h = k.clamp(1, 3);
+    }
+
+    /// Cells per support radius.
+    pub fn cells_per_h(&self) -> usize {
+        self.cells_per_h
+    }
+
     /// Sort the owned particles of `p` by cell, append and sort the halo of
     /// `domain`'s periodic axes, and fill the cell starts. `p` must hold owned particles only.
     pub fn rebuild(
@@ -50,7 +90,7 @@ impl<const D: usize> SortedCells<D> {
                 hi[a] = hi[a].max(domain.max[a] + h);
             }
         }
-        self.grid = CellGrid::covering(lo, hi, h, n_owned)?;
+        self.grid = CellGrid::covering(lo, hi, h / self.cells_per_h as f64, n_owned)?;
         // Owned particles.
         let nc = self.grid.n_cells();
         self.sort_range(&p.pos[..n_owned], 0);
@@ -102,26 +142,27 @@ impl<const D: usize> SortedCells<D> {
         }
     }
 
-    /// Calls `f(range)` for every contiguous index range of particles in the 3^D cells
-    /// around `x`: per row of three cells along axis 0, first the owned range, then the
+    /// Calls `f(range)` for every contiguous index range of particles in the (2k + 1)^D cells
+    /// around `x`: per row of 2k + 1 cells along axis 0, first the owned range, then the
     /// ghost range (empty ranges skipped). The order is fixed.
     #[inline(always)]
     pub fn for_each_range(&self, x: &Vector<D>, mut f: impl FnMut(Range<usize>)) {
+        let k = self.cells_per_h;
         let c = self.grid.coords(x);
-        let x0 = c[0].saturating_sub(1);
-        let x1 = (c[0] + 1).min(self.grid.dims[0] - 1);
-        // Odometer over the offsets of axes 1..D (each −1, 0, +1).
+        let x0 = c[0].saturating_sub(k);
+        let x1 = (c[0] + k).min(self.grid.dims[0] - 1);
+        // Odometer over the offsets of axes 1..D (each −k..=k, stored as 0..=2k).
         let mut off = [0usize; D];
         'rows: loop {
             let mut row = [0usize; D];
             let mut inside = true;
             for a in 1..D {
                 let v = c[a] + off[a];
-                if v == 0 || v > self.grid.dims[a] {
+                if v < k || v - k >= self.grid.dims[a] {
                     inside = false;
                     break;
                 }
-                row[a] = v - 1;
+                row[a] = v - k;
             }
             if inside {
                 row[0] = x0;
@@ -144,7 +185,7 @@ impl<const D: usize> SortedCells<D> {
             }
             for a in 1..D {
                 off[a] += 1;
-                if off[a] < 3 {
+                if off[a] <= 2 * k {
                     continue 'rows;
                 }
                 off[a] = 0;

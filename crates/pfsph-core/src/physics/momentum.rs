@@ -12,13 +12,26 @@
 //!
 //! The per-pair loop is monomorphised over the kernel and over which terms the scene has
 //! (`PAIRWISE`, `VISCOUS`), chosen once per step: no per-pair branch on scene features.
+//!
+//! **Loops.** [`accelerations_packed`] is the one the solver runs: every particle's force
+//! inputs (r, v, P/n², 1/n, phase) are packed into one 64-byte record ([`PackedParticle`]),
+//! so a neighbour costs one cache line instead of five scattered loads, and a row is
+//! processed in blocks of [`LANES`] neighbours — gather the block, then do the arithmetic
+//! lane by lane with one accumulator per lane — which the compiler turns into SIMD
+//! arithmetic (sqrt, division, kernel and cosine polynomials on 2 or 4 pairs at a time). The
+//! last block is padded with the particle itself (r = 0, zero contribution). The sums differ
+//! from a single-accumulator loop only in summation order. [`accelerations`] (one pair at a
+//! time, separate arrays) and [`accelerations_generic`] (runtime branches on the scene's
+//! terms) are kept as ablation baselines, [`accelerations_reference`] as the O(N²) oracle.
 
-use super::CHUNK;
-use super::pairwise_force::PairwiseProfile;
+use super::pairwise_force::{PairwiseProfile, cos_0_to_3pi_2};
+use super::{CHUNK, LANES};
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
 use crate::particles::{Kind, Vector};
 use crate::phases::MAX_PHASES;
+
+const _: () = assert!(MAX_PHASES.is_power_of_two());
 use rayon::prelude::*;
 
 /// Per-particle inputs of the force pass, over all particles (owned and ghosts).
@@ -67,7 +80,313 @@ impl ForceStats {
     }
 }
 
-/// Accelerations of the owned fluid particles into `acc` (kinematic particles get zero).
+/// The force inputs of one particle, packed so that a neighbour's data is one cache line
+/// (2D: 56 bytes padded to 64).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C, align(32))]
+pub struct PackedParticle<const D: usize> {
+    /// Position (m).
+    pub x: [f64; D],
+    /// Velocity seen by neighbours (m/s).
+    pub v: [f64; D],
+    /// P/n² (Pa·m^(2D)).
+    pub p_over_n2: f64,
+    /// 1/n (m^D).
+    pub inv_n: f64,
+    /// Phase index.
+    pub phase: usize,
+}
+
+impl<const D: usize> Default for PackedParticle<D> {
+    fn default() -> Self {
+        Self {
+            x: [0.0; D],
+            v: [0.0; D],
+            p_over_n2: 0.0,
+            inv_n: 0.0,
+            phase: 0,
+        }
+    }
+}
+
+impl<const D: usize> PackedParticle<D> {
+    /// Pack position, velocity, pressure, number density and phase.
+    #[inline(always)]
+    pub fn new(x: &Vector<D>, v: &Vector<D>, p: f64, n: f64, phase: u8) -> Self {
+        Self {
+            x: std::array::from_fn(|a| x[a]),
+            v: std::array::from_fn(|a| v[a]),
+            p_over_n2: p / (n * n),
+            inv_n: 1.0 / n,
+            phase: phase as usize,
+        }
+    }
+}
+
+/// Accelerations of the owned fluid particles into `acc` (kinematic particles get zero),
+/// from the packed inputs of all particles (owned and ghosts); `kind` and `mass` cover at
+/// least the owned particles. The solver's loop (see the module documentation).
+#[allow(clippy::too_many_arguments)]
+pub fn accelerations_packed<
+    K: Kernel<D>,
+    const D: usize,
+    const PAIRWISE: bool,
+    const VISCOUS: bool,
+>(
+    kernel: &K,
+    params: &ForceParams<'_, D>,
+    packed: &[PackedParticle<D>],
+    kind: &[Kind],
+    mass: &[f64],
+    list: &NeighbourList,
+    acc: &mut [Vector<D>],
+    simd: bool,
+) -> ForceStats {
+    let wide = super::avx2(simd);
+    acc.par_chunks_mut(CHUNK)
+        .enumerate()
+        .map(|(chunk, a_c)| {
+            let args = (kernel, params, packed, kind, mass, list, chunk * CHUNK, a_c);
+            #[cfg(target_arch = "x86_64")]
+            if wide {
+                // SAFETY: the only precondition of a `#[target_feature(enable = "avx2")]`
+                // function is that the CPU has AVX2, which `avx2` detected at run time.
+                // The AVX2 twin is the same code with 4-wide registers: it gives bitwise
+                // the same results (no FMA contraction) and measured 20–25 % faster
+                // (docs/benchmarks.md).
+                return unsafe { force_chunk_avx2::<K, D, PAIRWISE, VISCOUS>(args) };
+            }
+            let _ = wide;
+            force_chunk::<K, D, PAIRWISE, VISCOUS>(args)
+        })
+        .reduce(ForceStats::default, ForceStats::merge)
+}
+
+/// Arguments of one chunk of the force pass: kernel, params, packed inputs, kinds, masses,
+/// list, first row, accelerations of the chunk.
+type ForceChunk<'a, 'b, K, const D: usize> = (
+    &'a K,
+    &'a ForceParams<'b, D>,
+    &'a [PackedParticle<D>],
+    &'a [Kind],
+    &'a [f64],
+    &'a NeighbourList,
+    usize,
+    &'a mut [Vector<D>],
+);
+
+/// One chunk of [`accelerations_packed`].
+#[inline(always)]
+fn force_chunk<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
+    (kernel, params, packed, kind, mass, list, i0, a_c): ForceChunk<'_, '_, K, D>,
+) -> ForceStats {
+    let k_cos = 1.5 * std::f64::consts::PI / kernel.h();
+    let tiny = 1e-12 * kernel.h();
+    let mut stats = ForceStats::default();
+    for (k, a_i) in a_c.iter_mut().enumerate() {
+        let i = i0 + k;
+        if kind[i] != Kind::Fluid {
+            *a_i = Vector::<D>::zeros();
+            continue;
+        }
+        let f = pair_sum::<K, D, PAIRWISE, VISCOUS>(
+            kernel,
+            params,
+            packed,
+            i,
+            list.row(i),
+            k_cos,
+            tiny,
+        );
+        let a = Vector::<D>::from_fn(|a, _| f[a]) / mass[i] + params.g;
+        let a2 = a.norm_squared();
+        if !a2.is_finite() {
+            stats.non_finite = true;
+        } else if a2 > stats.max_acc2 {
+            stats.max_acc2 = a2;
+        }
+        *a_i = a;
+    }
+    stats
+}
+
+/// [`force_chunk`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn force_chunk_avx2<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
+    args: ForceChunk<'_, '_, K, D>,
+) -> ForceStats {
+    force_chunk::<K, D, PAIRWISE, VISCOUS>(args)
+}
+
+/// Σ_j over the row of particle `i` of the pressure, viscous and pair-wise pair forces, in
+/// blocks of [`LANES`] (see the module documentation).
+#[inline(always)]
+pub(crate) fn pair_sum<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
+    kernel: &K,
+    params: &ForceParams<'_, D>,
+    packed: &[PackedParticle<D>],
+    i: usize,
+    row: &[u32],
+    k_cos: f64,
+    tiny: f64,
+) -> [f64; D] {
+    let me = &packed[i];
+    let table = me.phase * MAX_PHASES;
+    // Fixed-size rows of the pair tables, indexed by the neighbour's phase masked to the
+    // table width (phases are validated to be < MAX_PHASES, a power of two): no bounds test.
+    let s_row: &[f64; MAX_PHASES] = params.s[table..table + MAX_PHASES].try_into().unwrap();
+    let v_row: &[f64; MAX_PHASES] = params.visc[table..table + MAX_PHASES].try_into().unwrap();
+    let mut acc = [[0.0f64; LANES]; D];
+    let blocks = row.chunks_exact(LANES);
+    let rest = blocks.remainder();
+    for blk in blocks {
+        let js: [usize; LANES] = std::array::from_fn(|l| blk[l] as usize);
+        pair_block::<K, D, PAIRWISE, VISCOUS>(
+            kernel, packed, me, s_row, v_row, &js, k_cos, tiny, &mut acc,
+        );
+    }
+    if !rest.is_empty() {
+        let js: [usize; LANES] =
+            std::array::from_fn(|l| if l < rest.len() { rest[l] as usize } else { i });
+        pair_block::<K, D, PAIRWISE, VISCOUS>(
+            kernel, packed, me, s_row, v_row, &js, k_cos, tiny, &mut acc,
+        );
+    }
+    std::array::from_fn(|a| (acc[a][0] + acc[a][1]) + (acc[a][2] + acc[a][3]))
+}
+
+/// One block of [`LANES`] pairs: gather, then lane-wise arithmetic into `acc`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn pair_block<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
+    kernel: &K,
+    packed: &[PackedParticle<D>],
+    me: &PackedParticle<D>,
+    s_row: &[f64; MAX_PHASES],
+    v_row: &[f64; MAX_PHASES],
+    js: &[usize; LANES],
+    k_cos: f64,
+    tiny: f64,
+    acc: &mut [[f64; LANES]; D],
+) {
+    let mut d = [[0.0f64; LANES]; D];
+    let mut dv = [[0.0f64; LANES]; D];
+    let mut pj = [0.0f64; LANES];
+    let mut nj = [0.0f64; LANES];
+    let mut sc = [0.0f64; LANES];
+    let mut vc = [0.0f64; LANES];
+    for l in 0..LANES {
+        let q = &packed[js[l]];
+        for a in 0..D {
+            d[a][l] = me.x[a] - q.x[a];
+            if VISCOUS {
+                dv[a][l] = me.v[a] - q.v[a];
+            }
+        }
+        pj[l] = q.p_over_n2;
+        if VISCOUS {
+            nj[l] = q.inv_n;
+            vc[l] = v_row[q.phase & (MAX_PHASES - 1)];
+        }
+        if PAIRWISE {
+            sc[l] = s_row[q.phase & (MAX_PHASES - 1)];
+        }
+    }
+    for l in 0..LANES {
+        let mut r2 = 0.0;
+        for a in 0..D {
+            r2 += d[a][l] * d[a][l];
+        }
+        let r = r2.sqrt();
+        // One division per pair, shared by F(r) = W'(r)/r and the pair-wise term (a select
+        // rather than `f64::max`, whose NaN rule costs four extra instructions per lane).
+        let inv_r = 1.0 / if r > tiny { r } else { tiny };
+        let fw = kernel.dw_dr(r) * inv_r;
+        let mut coef = -(me.p_over_n2 + pj[l]) * fw;
+        if PAIRWISE {
+            // Listed pairs have r ≤ h, so the profile needs no cut-off test here.
+            coef += sc[l] * cos_0_to_3pi_2(k_cos * r) * inv_r;
+        }
+        for a in 0..D {
+            acc[a][l] += d[a][l] * coef;
+        }
+        if VISCOUS {
+            let cv = vc[l] * me.inv_n * nj[l] * fw;
+            for a in 0..D {
+                acc[a][l] += dv[a][l] * cv;
+            }
+        }
+    }
+}
+
+/// Ablation baseline: the same forces with the scene's terms tested per pair at run time
+/// (no monomorphisation over `PAIRWISE`/`VISCOUS`; the kernel stays generic).
+pub fn accelerations_generic<K: Kernel<D>, const D: usize>(
+    kernel: &K,
+    params: &ForceParams<'_, D>,
+    inp: &ForceInputs<'_, D>,
+    list: &NeighbourList,
+    acc: &mut [Vector<D>],
+    pairwise: bool,
+    viscous: bool,
+) -> ForceStats {
+    let profile = PairwiseProfile::new(kernel.h());
+    let tiny = 1e-12 * kernel.h();
+    // Read the flags through `black_box` per particle so that the optimiser cannot hoist the
+    // per-pair tests out of the loop: this is what a per-pair dispatch costs.
+    acc.par_chunks_mut(CHUNK)
+        .enumerate()
+        .map(|(chunk, a_c)| {
+            let mut stats = ForceStats::default();
+            let i0 = chunk * CHUNK;
+            for (k, a_i) in a_c.iter_mut().enumerate() {
+                let i = i0 + k;
+                if inp.kind[i] != Kind::Fluid {
+                    *a_i = Vector::<D>::zeros();
+                    continue;
+                }
+                let xi = inp.pos[i];
+                let vi = inp.vel[i];
+                let pi = inp.p_over_n2[i];
+                let inv_ni = inp.inv_n[i];
+                let row = inp.phase[i] as usize * MAX_PHASES;
+                let mut f = Vector::<D>::zeros();
+                for &j in list.row(i) {
+                    let (pairwise, viscous) = std::hint::black_box((pairwise, viscous));
+                    let j = j as usize;
+                    let d = xi - inp.pos[j];
+                    let r = d.norm();
+                    let inv_r = 1.0 / r.max(tiny);
+                    let fw = kernel.dw_dr(r) * inv_r;
+                    let pj = inp.phase[j] as usize;
+                    let mut coef = -(pi + inp.p_over_n2[j]) * fw;
+                    if pairwise {
+                        coef += params.s[row + pj] * profile.shape(r) * inv_r;
+                    }
+                    f += d * coef;
+                    if viscous {
+                        let cv = params.visc[row + pj] * inv_ni * inp.inv_n[j] * fw;
+                        f += (vi - inp.vel[j]) * cv;
+                    }
+                }
+                let a = f / inp.mass[i] + params.g;
+                let a2 = a.norm_squared();
+                if !a2.is_finite() {
+                    stats.non_finite = true;
+                } else if a2 > stats.max_acc2 {
+                    stats.max_acc2 = a2;
+                }
+                *a_i = a;
+            }
+            stats
+        })
+        .reduce(ForceStats::default, ForceStats::merge)
+}
+
+/// Accelerations of the owned fluid particles into `acc` (kinematic particles get zero):
+/// one pair at a time over separate arrays (the previous solver loop, kept as an ablation
+/// baseline).
 pub fn accelerations<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
     kernel: &K,
     params: &ForceParams<'_, D>,
