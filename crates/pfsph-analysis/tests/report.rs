@@ -115,12 +115,9 @@ fn a_2000_by_1000_image_is_analysed_quickly() {
         &BaselineOptions::default(),
     )
     .unwrap();
-    let t = std::time::Instant::now();
+    // Its speed is measured by `cargo bench -p pfsph-analysis --bench analyze`
+    // (docs/analysis.md), not timed here: the CI machines are shared.
     let r = analyze(&p.grid, &AnalysisOptions::default()).unwrap();
-    let el = t.elapsed().as_secs_f64();
     assert_eq!((r.grid.nx, r.grid.ny), (2000, 1000));
     assert_eq!(r.regime, Regime::Stable);
-    if !cfg!(debug_assertions) {
-        assert!(el < 1.0, "analysis took {el} s");
-    }
 }
