@@ -666,6 +666,7 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
         max_density_deviation: s.guards.max_density_deviation,
         penetration_check_every: s.guards.penetration_check_every,
         max_penetration: s.guards.max_penetration_over_dx * dx,
+        max_mach: s.guards.max_mach,
     };
     cfg.rest_number_density = Some(n0);
     cfg.relaxation_steps = s

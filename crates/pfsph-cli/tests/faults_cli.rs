@@ -410,9 +410,14 @@ fn a_broken_stability_limit_stops_the_run_cleanly() {
     let step = s["steps"].as_u64().unwrap();
     assert!(step > 0 && step < 2000);
     assert!(
-        ["density excursion", "non-finite", "entered a solid"]
-            .iter()
-            .any(|k| error.contains(k)),
+        [
+            "density excursion",
+            "non-finite",
+            "entered a solid",
+            "speed excursion"
+        ]
+        .iter()
+        .any(|k| error.contains(k)),
         "the limit: {error}"
     );
     assert!(

@@ -82,6 +82,29 @@ pub enum GuardError {
         /// The bound that was exceeded.
         bound: f64,
     },
+    /// A particle moving faster than the allowed fraction of the speed of sound.
+    #[error(
+        "speed excursion at step {step} (t = {time:.6e} s): particle id {id} at {position} moves at \
+         {speed:.4e} m/s, Mach {mach:.3} beyond the bound {bound}: the flow is no longer weakly \
+         compressible (a time step too large for the viscous or pair-wise force term, or forces \
+         out of balance)"
+    )]
+    SpeedExcursion {
+        /// Step number.
+        step: u64,
+        /// Physical time (s).
+        time: f64,
+        /// Particle id.
+        id: u64,
+        /// Particle position, formatted.
+        position: String,
+        /// Its speed (m/s).
+        speed: f64,
+        /// |v|/c.
+        mach: f64,
+        /// The bound that was exceeded.
+        bound: f64,
+    },
     /// A fluid particle penetrated a solid deeper than allowed.
     #[error(
         "particle id {id} entered a solid at step {step} (t = {time:.6e} s): at {position} it is \

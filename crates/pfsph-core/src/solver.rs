@@ -9,8 +9,8 @@
 //! 3. number density + neighbour list, EOS pressure, wall extrapolation (solids);
 //! 4. accelerations (pressure, viscous, pair-wise, body force), dispatched once on the kernel
 //!    and on which terms the scene has;
-//! 5. second kick, guards (non-finite values, density excursion, solid penetration) and the
-//!    next Δt.
+//! 5. second kick, guards (non-finite values, density excursion, speed excursion, solid
+//!    penetration) and the next Δt.
 //!
 //! Nothing in the loop allocates once the buffers have grown to the particle count.
 
@@ -52,6 +52,13 @@ pub struct GuardConfig {
     pub penetration_check_every: u64,
     /// Allowed penetration depth of a fluid particle into a solid (m).
     pub max_penetration: f64,
+    /// Largest allowed Mach number |v|/c of a non-solid particle, c the largest sound speed
+    /// of the phases (`f64::INFINITY`: never checked). The weakly compressible model assumes
+    /// |v| ≤ c √δ ≈ 0.1 c (Monaghan 1994; Morris, Fox & Zhu 1997); a particle at half the
+    /// speed of sound means the run has gone wrong even where the density guard, which sees
+    /// compression only, does not fire (a drop flung across a periodic box, an unstable
+    /// viscous or force time step: docs/stability.md).
+    pub max_mach: f64,
 }
 
 impl Default for GuardConfig {
@@ -60,6 +67,7 @@ impl Default for GuardConfig {
             max_density_deviation: 0.1,
             penetration_check_every: 20,
             max_penetration: 0.0,
+            max_mach: 0.5,
         }
     }
 }
@@ -431,6 +439,13 @@ impl<const D: usize> Solver<D> {
                 "guards.max_density_deviation",
                 cfg.guards.max_density_deviation,
                 "a positive bound on |n/n0 - 1|",
+            ));
+        }
+        if cfg.guards.max_mach.is_nan() || cfg.guards.max_mach <= 0.0 {
+            return Err(invalid(
+                "guards.max_mach",
+                cfg.guards.max_mach,
+                "a positive bound on |v|/c (infinity: never checked)",
             ));
         }
         for a in 0..D {
@@ -834,6 +849,25 @@ impl<const D: usize> Solver<D> {
                 position: fmt_vec(&p.pos[i]),
                 deviation: p.n[i] / self.n0 - 1.0,
                 bound: g.max_density_deviation,
+            }
+            .into());
+        }
+        if self.last.max_speed > g.max_mach * self.c_max {
+            // The fastest non-solid particle (first of equals, for any thread count; the
+            // maximum was taken as the square root of the largest |v|², so this is exact).
+            let vmax = self.last.max_speed;
+            let i = (0..p.len())
+                .into_par_iter()
+                .find_first(|&i| p.kind[i] != Kind::Solid && p.vel[i].norm_squared().sqrt() >= vmax)
+                .unwrap_or(0);
+            return Err(GuardError::SpeedExcursion {
+                step: self.step,
+                time: self.time,
+                id: p.id[i],
+                position: fmt_vec(&p.pos[i]),
+                speed: self.last.max_speed,
+                mach: self.last.max_speed / self.c_max,
+                bound: g.max_mach,
             }
             .into());
         }

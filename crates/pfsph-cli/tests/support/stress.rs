@@ -475,9 +475,14 @@ pub fn clean_failure(run_dir: &Path, exit: Option<i32>, error: &str) -> Result<(
     if !error.contains("step ") {
         return Err("the error does not name the step".into());
     }
-    let particle_guard = ["non-finite", "density excursion", "entered a solid"]
-        .iter()
-        .any(|k| error.contains(k));
+    let particle_guard = [
+        "non-finite",
+        "density excursion",
+        "entered a solid",
+        "speed excursion",
+    ]
+    .iter()
+    .any(|k| error.contains(k));
     let other_guard = error.contains("time step collapsed");
     if !(particle_guard || other_guard) {
         return Err("the error does not name a stability limit".into());

@@ -481,6 +481,9 @@ pub struct GuardSpec {
     /// Check penetration every this many steps (default 20; 0 = never).
     #[serde(default = "default_penetration_every")]
     pub penetration_check_every: u64,
+    /// Largest allowed Mach number |v|/c of a fluid particle (default 0.5).
+    #[serde(default = "default_max_mach")]
+    pub max_mach: f64,
 }
 
 impl Default for GuardSpec {
@@ -489,8 +492,13 @@ impl Default for GuardSpec {
             max_density_deviation: default_density_dev(),
             max_penetration_over_dx: default_penetration(),
             penetration_check_every: default_penetration_every(),
+            max_mach: default_max_mach(),
         }
     }
+}
+
+fn default_max_mach() -> f64 {
+    0.5
 }
 
 fn default_density_dev() -> f64 {

@@ -531,6 +531,7 @@ pub fn validate(s: &Scene, file: &Path) -> Result<Dimension, SceneError> {
         s.guards.max_density_deviation,
         "dimensionless",
     )?;
+    v.positive("guards.max_mach", s.guards.max_mach, "dimensionless")?;
     v.positive(
         "guards.max_penetration_over_dx",
         s.guards.max_penetration_over_dx,
