@@ -47,7 +47,7 @@ fn quick() -> Tier {
         name: "quick",
         template: "configs/drainage.toml",
         log_m: vec![-1.0, 0.0, 1.0],
-        log_ca: vec![-2.5, -2.0, -1.5],
+        log_ca: vec![-2.5, -2.0, -1.5, -1.0],
         reynolds: 5.0,
         ohnesorge_min: 0.025,
     }
