@@ -1,6 +1,7 @@
-//! Scratch probe (investigation of issue 3): a periodic box of drops with every numerical
-//! knob exposed through environment variables; prints the spurious-current history, where
-//! the fastest particle is, and the per-drop pressure jumps of three estimators.
+//! Investigation probe for the static-drop harness (issue 3, docs/calibration.md §11): a
+//! periodic box of drops with every numerical knob exposed through environment variables;
+//! prints the spurious-current history, where the fastest particle is, and the per-drop
+//! pressure jumps of three estimators.
 use pfsph_calibrate::analytical_map::{CalibrationInput, analytical};
 use pfsph_calibrate::mechanical_pressure::particle_pressures;
 use pfsph_calibrate::scene::HarnessParams;
