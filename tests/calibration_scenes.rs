@@ -233,3 +233,61 @@ fn scenes_refuse_bad_interface_input_naming_the_value() {
     let m = scene_refusal(&sigma);
     assert!(m.contains("interface.sigma") && m.contains("-0.03"), "{m}");
 }
+
+/// `interface.kappa` sets the free-parameter convention s_nw = κ s_nn = κ s_ww with σ kept:
+/// σ = 2Λ s (1 − κ), so s_nn scales as 1/(1 − κ) (pfsph-calibrate's analytical map), and a
+/// κ other than the default uses no recorded correction (the correction was measured at 0.5).
+#[test]
+fn interface_kappa_sets_the_convention_and_keeps_sigma() {
+    let text = std::fs::read_to_string(common::config("contact_angle.toml")).unwrap();
+    let table = |kappa: Option<f64>| {
+        let t = match kappa {
+            Some(k) => text.replacen("[interface]\n", &format!("[interface]\nkappa = {k}\n"), 1),
+            None => text.clone(),
+        };
+        let dir = common::out_dir(&format!("kappa_{kappa:?}"));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("scene.toml");
+        std::fs::write(&path, &t).unwrap();
+        let loaded = pfsph::io::scene::load(&path).expect("scene loads");
+        let dx = loaded.scene.resolution.dx;
+        pfsph::cli::interface::pair_table(
+            loaded.scene.interface.as_ref().unwrap(),
+            &loaded.scene,
+            &path,
+            dx,
+            2,
+            true,
+        )
+        .expect("calibrates")
+    };
+    let lattice = table(Some(0.5 - 1e-12)); // default κ, but without the recorded correction
+    for k in [0.0, -1.0, -3.0] {
+        let t = table(Some(k));
+        assert!(t.note.contains("no measured correction"), "{}", t.note);
+        let (s_ww, s_nn, s_nw) = (t.table[0][0], t.table[1][1], t.table[0][1]);
+        assert!(
+            (s_ww - s_nn).abs() <= 1e-15 * s_ww.abs(),
+            "s_ww {s_ww} s_nn {s_nn}"
+        );
+        assert!(
+            (s_nw / s_nn - k).abs() < 1e-12,
+            "κ {k}: s_nw/s_nn = {}",
+            s_nw / s_nn
+        );
+        // Same σ: s (1 − κ) is the same as at κ = 0.5.
+        let s_ref = lattice.table[0][0] * (1.0 - (0.5 - 1e-12));
+        assert!(
+            (s_nn * (1.0 - k) / s_ref - 1.0).abs() < 1e-9,
+            "κ {k}: s (1 − κ) = {} against {s_ref}",
+            s_nn * (1.0 - k)
+        );
+        assert_eq!(t.sigma, lattice.sigma);
+    }
+    let default = table(None);
+    assert!(
+        default.note.contains("with the measured correction"),
+        "{}",
+        default.note
+    );
+}

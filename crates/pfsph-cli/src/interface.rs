@@ -41,7 +41,15 @@ pub fn pair_table(
     };
     let d = if dim == 3 { Dim::Three } else { Dim::Two };
     let h_over_dx = scene.resolution.h_over_dx;
-    let recorded = Correction::recorded(d, h_over_dx);
+    let kappa = iface
+        .kappa
+        .unwrap_or(pfsph_calibrate::analytical_map::DEFAULT_KAPPA);
+    // The recorded correction was measured at the default κ only.
+    let recorded = if kappa == pfsph_calibrate::analytical_map::DEFAULT_KAPPA {
+        Correction::recorded(d, h_over_dx)
+    } else {
+        None
+    };
     let (prefactor, use_correction) = match iface.calibration.as_str() {
         "analytical" => (Prefactor::Continuum, false),
         "lattice" => (Prefactor::LatticeSum, false),
@@ -49,7 +57,7 @@ pub fn pair_table(
             return Err(invalid(
                 "interface.calibration",
                 format!(
-                    "no measured correction is recorded for {dim}D at h/Δx = {h_over_dx}; use \"lattice\" or \"auto\", \
+                    "no measured correction is recorded for {dim}D at h/Δx = {h_over_dx}, κ = {kappa}; use \"lattice\" or \"auto\", \
                      or measure one with `pfsph calibrate --measure`"
                 ),
             ));
@@ -63,10 +71,7 @@ pub fn pair_table(
         dx,
         h_over_dx,
         dim: d,
-        convention: Convention {
-            prefactor,
-            ..Convention::default()
-        },
+        convention: Convention { prefactor, kappa },
     };
     let cal = match (use_correction, &recorded) {
         (true, Some(c)) => corrected(&input, c),

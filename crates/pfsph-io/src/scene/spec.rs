@@ -282,6 +282,11 @@ pub struct InterfaceSpec {
     /// where recorded, lattice otherwise). Default "auto".
     #[serde(default = "default_calibration")]
     pub calibration: String,
+    /// κ = s_nw/s_nn (= s_nw/s_ww) of the free-parameter convention, below 1 (default 0.5, the
+    /// convention the recorded correction was measured with; any other κ uses the lattice-sum
+    /// map without a correction).
+    #[serde(default)]
+    pub kappa: Option<f64>,
 }
 
 fn default_theta() -> f64 {

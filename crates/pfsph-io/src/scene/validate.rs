@@ -380,6 +380,14 @@ pub fn validate(s: &Scene, file: &Path) -> Result<Dimension, SceneError> {
             return Err(v.err("interface", "needs at least two fluids"));
         }
         v.positive("interface.sigma", i.sigma, "N/m")?;
+        if let Some(k) = i.kappa
+            && !(k.is_finite() && k < 1.0)
+        {
+            return Err(v.err(
+                "interface.kappa",
+                format!("expected κ = s_nw/s below 1 (κ ≥ 1 makes the fluids miscible), found {k}"),
+            ));
+        }
         if !(i.theta_deg.is_finite() && (0.0..=180.0).contains(&i.theta_deg)) {
             return Err(v.err(
                 "interface.theta_deg",
