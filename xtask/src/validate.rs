@@ -149,27 +149,6 @@ pub fn run(args: &[String]) -> Result<()> {
             );
         }
     }
-    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-    eprintln!("xtask validate: building pfsph (release)");
-    let status = Command::new(env!("CARGO"))
-        .args([
-            "build",
-            "--release",
-            "--quiet",
-            "-p",
-            "pfsph-cli",
-            "--bin",
-            "pfsph",
-        ])
-        .current_dir(root())
-        .status()?;
-    if !status.success() {
-        bail!("building pfsph failed");
-    }
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("target"));
-    let pfsph = target.join("release").join("pfsph");
     let template_path = root().join(tier.template);
     let template = std::fs::read_to_string(&template_path)
         .with_context(|| format!("reading {}", template_path.display()))?;
@@ -205,6 +184,27 @@ pub fn run(args: &[String]) -> Result<()> {
         );
         return Ok(());
     }
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    eprintln!("xtask validate: building pfsph (release)");
+    let status = Command::new(env!("CARGO"))
+        .args([
+            "build",
+            "--release",
+            "--quiet",
+            "-p",
+            "pfsph-cli",
+            "--bin",
+            "pfsph",
+        ])
+        .current_dir(root())
+        .status()?;
+    if !status.success() {
+        bail!("building pfsph failed");
+    }
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target"));
+    let pfsph = target.join("release").join("pfsph");
     eprintln!(
         "xtask validate: {} tier, {} points, about {:.2e} particle-steps in all, {jobs} at a time, into {}",
         tier.name,

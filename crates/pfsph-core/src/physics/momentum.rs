@@ -72,6 +72,16 @@ pub struct ForceStats {
 }
 
 impl ForceStats {
+    /// Account for one particle's acceleration with |a|² = `a2`.
+    #[inline(always)]
+    fn record(&mut self, a2: f64) {
+        if !a2.is_finite() {
+            self.non_finite = true;
+        } else if a2 > self.max_acc2 {
+            self.max_acc2 = a2;
+        }
+    }
+
     fn merge(a: Self, b: Self) -> Self {
         Self {
             max_acc2: a.max_acc2.max(b.max_acc2),
@@ -199,12 +209,7 @@ fn force_chunk<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS
             tiny,
         );
         let a = Vector::<D>::from_fn(|a, _| f[a]) / mass[i] + params.g;
-        let a2 = a.norm_squared();
-        if !a2.is_finite() {
-            stats.non_finite = true;
-        } else if a2 > stats.max_acc2 {
-            stats.max_acc2 = a2;
-        }
+        stats.record(a.norm_squared());
         *a_i = a;
     }
     stats
@@ -371,12 +376,7 @@ pub fn accelerations_generic<K: Kernel<D>, const D: usize>(
                     }
                 }
                 let a = f / inp.mass[i] + params.g;
-                let a2 = a.norm_squared();
-                if !a2.is_finite() {
-                    stats.non_finite = true;
-                } else if a2 > stats.max_acc2 {
-                    stats.max_acc2 = a2;
-                }
+                stats.record(a.norm_squared());
                 *a_i = a;
             }
             stats
@@ -432,12 +432,7 @@ pub fn accelerations<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const V
                     }
                 }
                 let a = f / inp.mass[i] + params.g;
-                let a2 = a.norm_squared();
-                if !a2.is_finite() {
-                    stats.non_finite = true;
-                } else if a2 > stats.max_acc2 {
-                    stats.max_acc2 = a2;
-                }
+                stats.record(a.norm_squared());
                 *a_i = a;
             }
             stats
