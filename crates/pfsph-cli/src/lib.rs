@@ -15,6 +15,7 @@ pub mod checks;
 pub mod commands;
 pub mod drainage;
 pub mod driver;
+pub mod energy_budget;
 pub mod hooks;
 pub mod inflow;
 pub mod interface;

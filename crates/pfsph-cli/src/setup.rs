@@ -667,7 +667,43 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
         penetration_check_every: s.guards.penetration_check_every,
         max_penetration: s.guards.max_penetration_over_dx * dx,
         max_mach: s.guards.max_mach,
+        max_kinetic_energy: f64::INFINITY,
     };
+    // The energy guard, where nothing feeds energy in (crate::energy_budget).
+    let energy_input = g.norm() > 0.0
+        || s.inflow.is_some()
+        || wall_speed > 0.0
+        || (0..p.len()).any(|i| p.kind[i] == Kind::Solid && p.vel[i].norm_squared() > 0.0);
+    if !energy_input {
+        let mut cells = [None; D];
+        for a in 0..D {
+            if periodic[a] {
+                cells[a] = Some(((hi[a] - lo[a]) / dx).round() as i64);
+            }
+        }
+        let cos_theta = s
+            .interface
+            .as_ref()
+            .map_or(0.0, |i| i.theta_deg.to_radians().cos());
+        let budget = crate::energy_budget::energy_budget(
+            &p,
+            dx,
+            cells,
+            sigma,
+            cos_theta,
+            cfg.phases.max_sound_speed(),
+        );
+        cfg.guards.max_kinetic_energy = budget.bound(s.guards.max_energy_ratio);
+        notes.push(format!(
+            "energy guard: kinetic energy bounded by {:.4e} J/m^(3-D) = {} × (initial {:.3e} + releasable interfacial {:.3e} + wetting {:.3e}) + floor {:.3e} (guards.max_energy_ratio)",
+            cfg.guards.max_kinetic_energy,
+            s.guards.max_energy_ratio,
+            budget.kinetic,
+            budget.fluid_interface,
+            budget.wetting,
+            budget.floor
+        ));
+    }
     cfg.rest_number_density = Some(n0);
     cfg.relaxation_steps = s
         .time

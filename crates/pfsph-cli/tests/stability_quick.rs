@@ -83,6 +83,7 @@ quick! {
     contact_angle_0 => "theta=0",
     contact_angle_180 => "theta=180",
     time_step_factors_doubled => "dt x2 drop",
+    force_limited_drop_stopped_by_the_energy_guard => "force-limited drop x0.5",
     periodic_seams => "seams",
     particles_on_cell_edges => "cell edges h=3.5dx",
     poiseuille_to_steady_state => "poiseuille",

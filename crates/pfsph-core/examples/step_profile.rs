@@ -5,8 +5,10 @@
 //! scene: `channel` (one fluid), `channel_forced` (the same through the two-phase path),
 //! `channel2` (two fluids), `drop`, `drop_solid`; size: particles across (the channel is
 //! size × size fluid, the drop box size × size). Each variant is a comma list of
-//! `cells1|cells2|cells3`, `branchy|branchless`, `blocked|scalar|generic` (default: the
-//! solver's defaults). The variants run interleaved step by step on identical scenes and the
+//! `cells1|cells2|cells3`, `branchy|branchless`, `blocked|scalar|generic`, `nosimd`,
+//! `forced` (force every term on: the two-phase path), `t1|t2|t3|t4` (step on a rayon pool
+//! of its own with that many threads; default: the global pool); default: the solver's
+//! defaults. The variants run interleaved step by step on identical scenes and the
 //! median step time of each is printed with its ratio to the first.
 use pfsph_core::physics::{ForceLoop, PassOptions, Scan};
 use pfsph_core::prelude::*;
@@ -28,10 +30,17 @@ fn build(scene: &str, size: usize) -> Solver<2> {
     }
 }
 
-fn options(spec: &str) -> PassOptions {
+fn options(spec: &str) -> (PassOptions, bool, Option<usize>) {
     let mut o = PassOptions::default();
+    let mut forced = false;
+    let mut threads = None;
     for part in spec.split(',').filter(|s| !s.is_empty()) {
         match part {
+            "forced" => forced = true,
+            "t1" => threads = Some(1),
+            "t2" => threads = Some(2),
+            "t3" => threads = Some(3),
+            "t4" => threads = Some(4),
             "cells1" => o.cells_per_h = 1,
             "cells2" => o.cells_per_h = 2,
             "cells3" => o.cells_per_h = 3,
@@ -45,7 +54,7 @@ fn options(spec: &str) -> PassOptions {
             other => panic!("unknown option {other}"),
         }
     }
-    o
+    (o, forced, threads)
 }
 
 fn main() {
@@ -57,21 +66,45 @@ fn main() {
     if specs.is_empty() {
         specs.push("default".into());
     }
-    let mut solvers: Vec<Solver<2>> = specs
+    let pools: Vec<Option<rayon::ThreadPool>> = specs
         .iter()
         .map(|s| {
+            options(s).2.map(|t| {
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(t)
+                    .build()
+                    .unwrap()
+            })
+        })
+        .collect();
+    let run = |k: usize, f: &mut (dyn FnMut() + Send)| match &pools[k] {
+        Some(pool) => pool.install(f),
+        None => f(),
+    };
+    let mut solvers: Vec<Solver<2>> = specs
+        .iter()
+        .enumerate()
+        .map(|(k, s)| {
             let mut sol = build(scene, size);
-            sol.set_pass_options(options(s));
-            sol.step().unwrap();
+            let (o, forced, _) = options(s);
+            sol.set_pass_options(o);
+            if forced {
+                sol.set_force_all_terms(true);
+            }
+            run(k, &mut || {
+                sol.step().unwrap();
+            });
             sol
         })
         .collect();
     let mut times: Vec<Vec<f64>> = vec![Vec::new(); solvers.len()];
     for _ in 0..steps {
-        for (s, t) in solvers.iter_mut().zip(times.iter_mut()) {
-            let t0 = Instant::now();
-            s.step().unwrap();
-            t.push(t0.elapsed().as_secs_f64());
+        for (k, (s, t)) in solvers.iter_mut().zip(times.iter_mut()).enumerate() {
+            run(k, &mut || {
+                let t0 = Instant::now();
+                s.step().unwrap();
+                t.push(t0.elapsed().as_secs_f64());
+            });
         }
     }
     if steps == 0 {

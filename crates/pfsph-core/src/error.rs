@@ -105,6 +105,25 @@ pub enum GuardError {
         /// The bound that was exceeded.
         bound: f64,
     },
+    /// Kinetic energy beyond what the initial state can release (no energy input).
+    #[error(
+        "energy excursion at step {step} (t = {time:.6e} s): the kinetic energy {kinetic:.4e} \
+         J/m^(3-D) exceeds {bound:.4e}, the bound set by the initial kinetic energy plus all the \
+         interfacial energy the scene can release (guards.max_energy_ratio times that, in a scene \
+         without body force, inflow or moving walls): energy is being created, an \
+         explicit-integration instability (a time step too large for the pair-wise force or \
+         viscous term)"
+    )]
+    EnergyExcursion {
+        /// Step number.
+        step: u64,
+        /// Physical time (s).
+        time: f64,
+        /// Kinetic energy of the non-solid particles (J, or J/m in 2D).
+        kinetic: f64,
+        /// The bound that was exceeded (same unit).
+        bound: f64,
+    },
     /// A fluid particle penetrated a solid deeper than allowed.
     #[error(
         "particle id {id} entered a solid at step {step} (t = {time:.6e} s): at {position} it is \

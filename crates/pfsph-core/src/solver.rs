@@ -59,7 +59,19 @@ pub struct GuardConfig {
     /// compression only, does not fire (a drop flung across a periodic box, an unstable
     /// viscous or force time step: docs/stability.md).
     pub max_mach: f64,
+    /// Largest allowed kinetic energy of the non-solid particles (J, or J/m in 2D;
+    /// `f64::INFINITY`: never checked), checked every [`ENERGY_CHECK_EVERY`] steps. In a scene
+    /// with no energy input (no body force, inflow or moving wall) the kinetic energy can
+    /// never exceed what the initial state holds: its kinetic energy plus the interfacial
+    /// energy that can be released, since the pair-wise forces and the equation of state are
+    /// conservative and viscosity only dissipates. A run beyond it has an explicit-integration
+    /// instability (a force or viscous time step too large: docs/stability.md) even where
+    /// density and speed still look sane. The CLI derives it from the initial state.
+    pub max_kinetic_energy: f64,
 }
+
+/// Steps between two checks of [`GuardConfig::max_kinetic_energy`].
+pub const ENERGY_CHECK_EVERY: u64 = 10;
 
 impl Default for GuardConfig {
     fn default() -> Self {
@@ -68,6 +80,7 @@ impl Default for GuardConfig {
             penetration_check_every: 20,
             max_penetration: 0.0,
             max_mach: 0.5,
+            max_kinetic_energy: f64::INFINITY,
         }
     }
 }
@@ -446,6 +459,13 @@ impl<const D: usize> Solver<D> {
                 "guards.max_mach",
                 cfg.guards.max_mach,
                 "a positive bound on |v|/c (infinity: never checked)",
+            ));
+        }
+        if cfg.guards.max_kinetic_energy.is_nan() || cfg.guards.max_kinetic_energy <= 0.0 {
+            return Err(invalid(
+                "guards.max_kinetic_energy",
+                cfg.guards.max_kinetic_energy,
+                "a positive bound on the kinetic energy (infinity: never checked)",
             ));
         }
         for a in 0..D {
@@ -870,6 +890,24 @@ impl<const D: usize> Solver<D> {
                 bound: g.max_mach,
             }
             .into());
+        }
+        if g.max_kinetic_energy.is_finite() && self.step.is_multiple_of(ENERGY_CHECK_EVERY) {
+            // A sequential sum in particle order: deterministic and allocation-free.
+            let mut kinetic = 0.0;
+            for i in 0..p.len() {
+                if p.kind[i] != Kind::Solid {
+                    kinetic += 0.5 * p.mass[i] * p.vel[i].norm_squared();
+                }
+            }
+            if kinetic > g.max_kinetic_energy {
+                return Err(GuardError::EnergyExcursion {
+                    step: self.step,
+                    time: self.time,
+                    kinetic,
+                    bound: g.max_kinetic_energy,
+                }
+                .into());
+            }
         }
         if self.cfg.time_step.dt_min > 0.0 && self.dt.dt < self.cfg.time_step.dt_min {
             return Err(GuardError::TimeStepCollapse {

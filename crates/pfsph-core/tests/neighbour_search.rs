@@ -4,7 +4,7 @@
 mod common;
 
 use pfsph_core::neighbours::naive;
-use pfsph_core::neighbours::{CellList, Halo};
+use pfsph_core::neighbours::{CellList, Halo, SortedCells};
 use pfsph_core::prelude::*;
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64;
@@ -86,6 +86,67 @@ fn random_2d_clouds_match_naive() {
         let b = naive_pairs(&p, &domain, h);
         assert!(!a.is_empty());
         assert_eq!(a, b, "seed {seed}, periodic {periodic:?}");
+    }
+}
+
+/// `SortedCells::rebuild` on pools of 1, 2 and 3 threads gives the same order, positions and
+/// halo bit for bit (a parallel rebuild must keep it so), and the order is the stable sort of
+/// the input by cell.
+#[test]
+fn sorted_cells_rebuild_is_the_same_on_any_pool() {
+    let domain = Domain::<2>::new(
+        Vector::<2>::zeros(),
+        Vector::<2>::new(1.0, 1.0),
+        [true, false],
+    )
+    .unwrap();
+    let h = 0.01;
+    let base = random_cloud::<2>(60_000, 1.0, 11);
+    type Bits = Vec<[u64; 2]>;
+    let mut results: Vec<(Vec<u64>, Bits, Vec<u32>)> = Vec::new();
+    for threads in [1usize, 2, 3] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let mut p = base.clone();
+        let mut cells = SortedCells::<2>::default();
+        let (mut halo, mut scratch) = (Halo::default(), Particles::<2>::default());
+        pool.install(|| {
+            cells
+                .rebuild(&mut p, &mut halo, &domain, h, &mut scratch)
+                .unwrap()
+        });
+        // Stable sort by cell: ids (the input order) ascend within each cell.
+        let owned = halo.n_owned;
+        for i in 1..owned {
+            let (a, b) = (cells.grid.index(&p.pos[i - 1]), cells.grid.index(&p.pos[i]));
+            assert!(
+                a < b || (a == b && p.id[i - 1] < p.id[i]),
+                "{threads} threads: not a stable sort at {i}"
+            );
+        }
+        // A second rebuild from the sorted state after a drift, as in the step loop.
+        halo.strip(&mut p);
+        for x in p.pos.iter_mut().step_by(5) {
+            x[0] += 0.4 * h;
+            domain.wrap(x);
+        }
+        pool.install(|| {
+            cells
+                .rebuild(&mut p, &mut halo, &domain, h, &mut scratch)
+                .unwrap()
+        });
+        let bits = p
+            .pos
+            .iter()
+            .map(|x| [x[0].to_bits(), x[1].to_bits()])
+            .collect();
+        results.push((p.id.clone(), bits, halo.src.clone()));
+    }
+    assert!(!results[0].2.is_empty(), "no ghosts");
+    for r in &results[1..] {
+        assert!(*r == results[0], "rebuild differs between thread counts");
     }
 }
 

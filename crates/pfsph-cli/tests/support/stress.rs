@@ -483,7 +483,7 @@ pub fn clean_failure(run_dir: &Path, exit: Option<i32>, error: &str) -> Result<(
     ]
     .iter()
     .any(|k| error.contains(k));
-    let other_guard = error.contains("time step collapsed");
+    let other_guard = error.contains("time step collapsed") || error.contains("energy excursion");
     if !(particle_guard || other_guard) {
         return Err("the error does not name a stability limit".into());
     }

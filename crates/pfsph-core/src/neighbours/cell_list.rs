@@ -94,8 +94,11 @@ impl<const D: usize> CellGrid<D> {
     pub fn coords(&self, x: &Vector<D>) -> [usize; D] {
         let mut c = [0usize; D];
         for a in 0..D {
-            let f = ((x[a] - self.origin[a]) * self.inv_size).floor();
-            c[a] = (f.max(0.0) as usize).min(self.dims[a] - 1);
+            // Truncation of the clamped value: the same cell as `floor` for every input
+            // (negative, NaN → 0; beyond the grid → the last cell), without the libm call
+            // that `floor` is on baseline x86-64 (no SSE4.1 `roundsd`).
+            let f = ((x[a] - self.origin[a]) * self.inv_size).max(0.0);
+            c[a] = (f as usize).min(self.dims[a] - 1);
         }
         c
     }

@@ -20,7 +20,9 @@
 //! lane by lane with one accumulator per lane — which the compiler turns into SIMD
 //! arithmetic (sqrt, division, kernel and cosine polynomials on 2 or 4 pairs at a time). The
 //! last block is padded with the particle itself (r = 0, zero contribution). The sums differ
-//! from a single-accumulator loop only in summation order. [`accelerations`] (one pair at a
+//! from a single-accumulator loop only in summation order. Without the pair-wise term the
+//! block is called out of line (see the documentation of `block`: that is what gets it
+//! vectorised 4-wide). [`accelerations`] (one pair at a
 //! time, separate arrays) and [`accelerations_generic`] (runtime branches on the scene's
 //! terms) are kept as ablation baselines, [`accelerations_reference`] as the O(N²) oracle.
 
@@ -167,7 +169,7 @@ pub fn accelerations_packed<
                 return unsafe { force_chunk_avx2::<K, D, PAIRWISE, VISCOUS>(args) };
             }
             let _ = wide;
-            force_chunk::<K, D, PAIRWISE, VISCOUS>(args)
+            force_chunk::<K, D, PAIRWISE, VISCOUS, false>(args)
         })
         .reduce(ForceStats::default, ForceStats::merge)
 }
@@ -185,9 +187,16 @@ type ForceChunk<'a, 'b, K, const D: usize> = (
     &'a mut [Vector<D>],
 );
 
-/// One chunk of [`accelerations_packed`].
+/// One chunk of [`accelerations_packed`]; `WIDE`: this is the body of the AVX2 twin (see
+/// [`block`]).
 #[inline(always)]
-fn force_chunk<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
+fn force_chunk<
+    K: Kernel<D>,
+    const D: usize,
+    const PAIRWISE: bool,
+    const VISCOUS: bool,
+    const WIDE: bool,
+>(
     (kernel, params, packed, kind, mass, list, i0, a_c): ForceChunk<'_, '_, K, D>,
 ) -> ForceStats {
     let k_cos = 1.5 * std::f64::consts::PI / kernel.h();
@@ -199,7 +208,7 @@ fn force_chunk<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS
             *a_i = Vector::<D>::zeros();
             continue;
         }
-        let f = pair_sum::<K, D, PAIRWISE, VISCOUS>(
+        let f = pair_sum::<K, D, PAIRWISE, VISCOUS, WIDE>(
             kernel,
             params,
             packed,
@@ -221,13 +230,20 @@ fn force_chunk<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS
 fn force_chunk_avx2<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
     args: ForceChunk<'_, '_, K, D>,
 ) -> ForceStats {
-    force_chunk::<K, D, PAIRWISE, VISCOUS>(args)
+    force_chunk::<K, D, PAIRWISE, VISCOUS, true>(args)
 }
 
 /// Σ_j over the row of particle `i` of the pressure, viscous and pair-wise pair forces, in
-/// blocks of [`LANES`] (see the module documentation).
+/// blocks of [`LANES`] (see the module documentation and [`block`]). `WIDE`: called from
+/// an AVX2 twin (only where [`super::avx2`] said yes).
 #[inline(always)]
-pub(crate) fn pair_sum<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
+pub(crate) fn pair_sum<
+    K: Kernel<D>,
+    const D: usize,
+    const PAIRWISE: bool,
+    const VISCOUS: bool,
+    const WIDE: bool,
+>(
     kernel: &K,
     params: &ForceParams<'_, D>,
     packed: &[PackedParticle<D>],
@@ -240,41 +256,116 @@ pub(crate) fn pair_sum<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const
     let table = me.phase * MAX_PHASES;
     // Fixed-size rows of the pair tables, indexed by the neighbour's phase masked to the
     // table width (phases are validated to be < MAX_PHASES, a power of two): no bounds test.
-    let s_row: &[f64; MAX_PHASES] = params.s[table..table + MAX_PHASES].try_into().unwrap();
-    let v_row: &[f64; MAX_PHASES] = params.visc[table..table + MAX_PHASES].try_into().unwrap();
+    let ctx = BlockCtx {
+        kernel,
+        packed,
+        me,
+        s_row: params.s[table..table + MAX_PHASES].try_into().unwrap(),
+        v_row: params.visc[table..table + MAX_PHASES].try_into().unwrap(),
+        k_cos,
+        tiny,
+    };
     let mut acc = [[0.0f64; LANES]; D];
     let blocks = row.chunks_exact(LANES);
     let rest = blocks.remainder();
     for blk in blocks {
         let js: [usize; LANES] = std::array::from_fn(|l| blk[l] as usize);
-        pair_block::<K, D, PAIRWISE, VISCOUS>(
-            kernel, packed, me, s_row, v_row, &js, k_cos, tiny, &mut acc,
-        );
+        block::<K, D, PAIRWISE, VISCOUS, WIDE>(&ctx, &js, &mut acc);
     }
     if !rest.is_empty() {
         let js: [usize; LANES] =
             std::array::from_fn(|l| if l < rest.len() { rest[l] as usize } else { i });
-        pair_block::<K, D, PAIRWISE, VISCOUS>(
-            kernel, packed, me, s_row, v_row, &js, k_cos, tiny, &mut acc,
-        );
+        block::<K, D, PAIRWISE, VISCOUS, WIDE>(&ctx, &js, &mut acc);
     }
     std::array::from_fn(|a| (acc[a][0] + acc[a][1]) + (acc[a][2] + acc[a][3]))
 }
 
-/// One block of [`LANES`] pairs: gather, then lane-wise arithmetic into `acc`.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn pair_block<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
-    kernel: &K,
-    packed: &[PackedParticle<D>],
-    me: &PackedParticle<D>,
-    s_row: &[f64; MAX_PHASES],
-    v_row: &[f64; MAX_PHASES],
-    js: &[usize; LANES],
+/// What every block of one row shares: kernel, packed inputs, the row's own particle, its
+/// rows of the pair tables, the cosine's wavenumber and the division guard.
+struct BlockCtx<'a, K, const D: usize> {
+    kernel: &'a K,
+    packed: &'a [PackedParticle<D>],
+    me: &'a PackedParticle<D>,
+    s_row: &'a [f64; MAX_PHASES],
+    v_row: &'a [f64; MAX_PHASES],
     k_cos: f64,
     tiny: f64,
+}
+
+/// One block of a row. With the pair-wise term the block is inlined into the row loop (in
+/// the AVX2 twin it then runs 4-wide). Without it, the block is called **out of line**: the
+/// accumulators are then loaded from and stored back to `acc`, and those adjacent stores
+/// are what the SLP vectoriser builds its 4-wide tree from (sqrt, division, kernel,
+/// products). Inlined, the accumulators become loop-carried registers and LLVM kept most of
+/// the block scalar for the loops without the pair-wise term (scalar `vdivsd` and kernel
+/// polynomial): the one-fluid force pass ran 15–20 % slower than the forced two-phase one.
+/// Out of line, the pair-wise loops are slower (the call is not worth it where the inlined
+/// block vectorises anyway): measured in docs/benchmarks.md with
+/// `examples/step_profile_forces`. Same results bitwise either way.
+#[inline(always)]
+fn block<
+    K: Kernel<D>,
+    const D: usize,
+    const PAIRWISE: bool,
+    const VISCOUS: bool,
+    const WIDE: bool,
+>(
+    ctx: &BlockCtx<'_, K, D>,
+    js: &[usize; LANES],
     acc: &mut [[f64; LANES]; D],
 ) {
+    if PAIRWISE {
+        pair_block::<K, D, PAIRWISE, VISCOUS>(ctx, js, acc);
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
+    if WIDE {
+        // SAFETY: `WIDE` is only set in the AVX2 twin, which runs only where `super::avx2`
+        // detected AVX2 at run time: the one precondition of this function.
+        unsafe { pair_block_avx2::<K, D, PAIRWISE, VISCOUS>(ctx, js, acc) };
+        return;
+    }
+    pair_block_base::<K, D, PAIRWISE, VISCOUS>(ctx, js, acc);
+}
+
+/// [`pair_block`] out of line, baseline x86-64 (or other target) code.
+#[inline(never)]
+fn pair_block_base<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
+    ctx: &BlockCtx<'_, K, D>,
+    js: &[usize; LANES],
+    acc: &mut [[f64; LANES]; D],
+) {
+    pair_block::<K, D, PAIRWISE, VISCOUS>(ctx, js, acc);
+}
+
+/// [`pair_block`] out of line, compiled for AVX2 (same results bitwise: no FMA contraction).
+#[cfg(target_arch = "x86_64")]
+#[inline(never)]
+#[target_feature(enable = "avx2")]
+fn pair_block_avx2<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
+    ctx: &BlockCtx<'_, K, D>,
+    js: &[usize; LANES],
+    acc: &mut [[f64; LANES]; D],
+) {
+    pair_block::<K, D, PAIRWISE, VISCOUS>(ctx, js, acc);
+}
+
+/// One block of [`LANES`] pairs: gather, then lane-wise arithmetic into `acc`.
+#[inline(always)]
+fn pair_block<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
+    ctx: &BlockCtx<'_, K, D>,
+    js: &[usize; LANES],
+    acc: &mut [[f64; LANES]; D],
+) {
+    let BlockCtx {
+        kernel,
+        packed,
+        me,
+        s_row,
+        v_row,
+        k_cos,
+        tiny,
+    } = *ctx;
     let mut d = [[0.0f64; LANES]; D];
     let mut dv = [[0.0f64; LANES]; D];
     let mut pj = [0.0f64; LANES];

@@ -84,7 +84,7 @@ pub fn density_and_neighbours_simd<K: Kernel<D>, const D: usize>(
                 return unsafe { density_chunk_avx2(args) };
             }
             let _ = wide;
-            density_chunk(args)
+            density_chunk::<K, D, false>(args)
         })
         .reduce(|| true, |a, b| a && b)
 }
@@ -105,7 +105,9 @@ struct DensityChunk<'a, K, const D: usize> {
 
 /// Rows `i0..` of one chunk; `false` on overflow.
 #[inline(always)]
-fn density_chunk<K: Kernel<D>, const D: usize>(c: DensityChunk<'_, K, D>) -> bool {
+fn density_chunk<K: Kernel<D>, const D: usize, const WIDE: bool>(
+    c: DensityChunk<'_, K, D>,
+) -> bool {
     let DensityChunk {
         kernel,
         pos,
@@ -140,7 +142,7 @@ fn density_chunk<K: Kernel<D>, const D: usize>(c: DensityChunk<'_, K, D>) -> boo
         if !solid_row {
             let padded = m.next_multiple_of(LANES);
             r2s[m..padded].fill(far);
-            *n_i = w0 + sum_w(kernel, &r2s[..padded]);
+            *n_i = w0 + sum_w::<K, D, WIDE>(kernel, &r2s[..padded]);
         }
     }
     ok
@@ -150,7 +152,7 @@ fn density_chunk<K: Kernel<D>, const D: usize>(c: DensityChunk<'_, K, D>) -> boo
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn density_chunk_avx2<K: Kernel<D>, const D: usize>(c: DensityChunk<'_, K, D>) -> bool {
-    density_chunk(c)
+    density_chunk::<K, D, true>(c)
 }
 
 /// Branch-free compaction of the candidates of particle `i` into `row` (indices) and `r2s`
@@ -229,16 +231,46 @@ fn compact<const D: usize, const SOLID_ROW: bool>(
 }
 
 /// Σ W(√r²) over `r2` (length a multiple of [`LANES`]) with one accumulator per lane,
-/// combined in a fixed order.
+/// combined in a fixed order. `WIDE` (from the AVX2 twin): the blocks are called out of
+/// line, where the accumulators' loads and stores let the SLP vectoriser build one 4-wide
+/// tree (inlined, the kernel ran 2-wide: density pass 10–20 % slower, step 6 % on the
+/// drop; measured with `examples/step_profile`, docs/benchmarks.md). The baseline build keeps
+/// the block inlined (out of line it measured no faster there).
 #[inline(always)]
-fn sum_w<K: Kernel<D>, const D: usize>(kernel: &K, r2: &[f64]) -> f64 {
+fn sum_w<K: Kernel<D>, const D: usize, const WIDE: bool>(kernel: &K, r2: &[f64]) -> f64 {
     let mut acc = [0.0f64; LANES];
     for blk in r2.chunks_exact(LANES) {
-        for l in 0..LANES {
-            acc[l] += kernel.w(blk[l].sqrt());
+        let blk: &[f64; LANES] = blk.try_into().unwrap();
+        #[cfg(target_arch = "x86_64")]
+        if WIDE {
+            // SAFETY: `WIDE` is only set in the AVX2 twin, which runs only where AVX2 was
+            // detected at run time.
+            unsafe { w_block_avx2(kernel, blk, &mut acc) };
+            continue;
         }
+        w_block(kernel, blk, &mut acc);
     }
     (acc[0] + acc[1]) + (acc[2] + acc[3])
+}
+
+/// One block of [`sum_w`].
+#[inline(always)]
+fn w_block<K: Kernel<D>, const D: usize>(kernel: &K, r2: &[f64; LANES], acc: &mut [f64; LANES]) {
+    for l in 0..LANES {
+        acc[l] += kernel.w(r2[l].sqrt());
+    }
+}
+
+/// [`w_block`] out of line, compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[inline(never)]
+#[target_feature(enable = "avx2")]
+fn w_block_avx2<K: Kernel<D>, const D: usize>(
+    kernel: &K,
+    r2: &[f64; LANES],
+    acc: &mut [f64; LANES],
+) {
+    w_block(kernel, r2, acc);
 }
 
 /// The previous scan, kept as an ablation baseline: one data-dependent branch per candidate

@@ -287,7 +287,7 @@ fn minimal_typed<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCO
                 } else {
                     *s = w0 + density_sum(&kernel, packed, i, row);
                     if kind[i] == Kind::Fluid {
-                        *f = pair_sum::<K, D, PAIRWISE, VISCOUS>(
+                        *f = pair_sum::<K, D, PAIRWISE, VISCOUS, false>(
                             &kernel, &params, packed, i, row, k_cos, tiny,
                         );
                     }

@@ -489,6 +489,11 @@ pub struct GuardSpec {
     /// Largest allowed Mach number |v|/c of a fluid particle (default 0.5).
     #[serde(default = "default_max_mach")]
     pub max_mach: f64,
+    /// The energy guard: in a scene without body force, inflow or moving walls, the run
+    /// stops when the kinetic energy exceeds this many times the initial kinetic energy plus
+    /// the interfacial energy the initial state can release (default 2).
+    #[serde(default = "default_max_energy_ratio")]
+    pub max_energy_ratio: f64,
 }
 
 impl Default for GuardSpec {
@@ -498,8 +503,13 @@ impl Default for GuardSpec {
             max_penetration_over_dx: default_penetration(),
             penetration_check_every: default_penetration_every(),
             max_mach: default_max_mach(),
+            max_energy_ratio: default_max_energy_ratio(),
         }
     }
+}
+
+fn default_max_energy_ratio() -> f64 {
+    2.0
 }
 
 fn default_max_mach() -> f64 {

@@ -541,6 +541,11 @@ pub fn validate(s: &Scene, file: &Path) -> Result<Dimension, SceneError> {
     )?;
     v.positive("guards.max_mach", s.guards.max_mach, "dimensionless")?;
     v.positive(
+        "guards.max_energy_ratio",
+        s.guards.max_energy_ratio,
+        "dimensionless",
+    )?;
+    v.positive(
         "guards.max_penetration_over_dx",
         s.guards.max_penetration_over_dx,
         "dimensionless",
