@@ -176,9 +176,11 @@ fn plan(quick: bool) -> Vec<Case> {
         // (target, warm, steps, yardstick rounds)
         vec![(10_000, 3, 15, 5), (100_000, 2, 7, 3)]
     } else {
+        // 10k: 201 timed steps (≈ 0.5–1 s): with 41 the 2-thread median moved by 30 % from
+        // run to run on the shared machine (2.2–2.9 ms), with 201 by 0.5 %.
         vec![
-            (10_000, 5, 41, 11),
-            (100_000, 3, 21, 7),
+            (10_000, 20, 201, 11),
+            (100_000, 5, 41, 7),
             (1_000_000, 2, 7, 3),
         ]
     };
@@ -420,9 +422,24 @@ fn rates(r: &mut Row, pairs: usize, med: f64) {
 
 /// The child side: measure `case` and print `ROWS <json>`.
 fn child(case: Case) -> Result<()> {
-    let threads = match &case {
-        Case::Throughput { threads, .. } | Case::Ablation { threads, .. } => *threads,
+    let (threads, steps) = match &case {
+        Case::Throughput { threads, steps, .. } | Case::Ablation { threads, steps, .. } => {
+            (*threads, *steps)
+        }
     };
+    if threads == 0 || steps == 0 {
+        bail!("--case: `threads` and `steps` must be at least 1 (got {threads} and {steps})");
+    }
+    match &case {
+        Case::Throughput {
+            yardstick_rounds: 0,
+            ..
+        } => bail!("--case: `yardstick_rounds` must be at least 1"),
+        Case::Ablation { variants, .. } if variants.is_empty() => {
+            bail!("--case: an ablation needs at least one variant")
+        }
+        _ => {}
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

@@ -1,7 +1,9 @@
-//! `cargo xtask converge [--out <dir>] [--quick]`: error against run time for plane
-//! Poiseuille flow, so that a user can pick the cheapest setting for a target error.
+//! `cargo xtask converge [--quick] [--out <dir>] [--only <cases>] [--peer <csv>] [--replot]`:
+//! error against run time, so that a user can pick the cheapest setting for a target error.
+//! Cases (`--only`, comma-separated; default all): `poiseuille` (here), `laplace` and
+//! `contact_angle` (`converge_capillary.rs`).
 //!
-//! The case is `configs/poiseuille.toml` driven through pfsph-core directly (Morris, Fox &
+//! Poiseuille is `configs/poiseuille.toml` driven through pfsph-core directly (Morris, Fox &
 //! Zhu 1997, §5.1): plates at y = 0 and y = L = 1 mm, ν = 1e-6 m²/s, ρ₀ = 1000 kg/m³,
 //! g = 1e-4 m/s² along x (v_max = gL²/8ν = 1.25e-5 m/s, Re = v_max L/ν = 0.0125), linear EOS
 //! with c = √(gL/0.01), extrapolated no-slip walls (Adami et al. 2012) h deep, periodic along
@@ -15,8 +17,9 @@
 //! Sweeps L/Δx over at least four resolutions (`--quick`: 10, 15, 20, 30; otherwise also 40
 //! and 60), h/Δx = 3, 4, 5 and each kernel (quintic, wendland_c2, cubic_spline). Writes
 //! `converge.csv`, `converge.png` and `converge.svg` (error against run time, log–log, with
-//! the PySPH numbers quoted in issue 9 drawn as the peer) into `--out` (default
-//! `target/converge`).
+//! the PySPH numbers quoted in issue 9, and with `--peer <csv>` PySPH's example as measured
+//! by `scripts/peer/measure_pysph.sh`) and `converge.md` (the tables of every case run) into
+//! `--out` (default `target/converge`). `--replot` redraws the figures from the CSV files.
 
 use anyhow::{Context, Result, anyhow, bail};
 use pfsph_core::kernel::{CubicSpline, Quintic, WendlandC2};
@@ -57,7 +60,7 @@ struct Point {
     l2: f64,
 }
 
-fn kernel_name(k: KernelKind) -> &'static str {
+pub(crate) fn kernel_name(k: KernelKind) -> &'static str {
     match k {
         KernelKind::Quintic => "quintic",
         KernelKind::WendlandC2 => "wendland_c2",
@@ -69,15 +72,97 @@ fn kernel_name(k: KernelKind) -> &'static str {
 pub fn run(args: &[String]) -> Result<()> {
     let mut quick = false;
     let mut out = PathBuf::from("target/converge");
+    let mut only: Vec<String> = Vec::new();
+    let mut replot = false;
+    let mut peer: Option<PathBuf> = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
             "--quick" => quick = true,
+            "--replot" => replot = true,
+            "--peer" => peer = Some(it.next().context("--peer needs a CSV file")?.into()),
             "--out" => out = it.next().context("--out needs a directory")?.into(),
-            other => bail!("unknown option `{other}` (use --quick, --out <dir>)"),
+            "--only" => {
+                let v = it
+                    .next()
+                    .context("--only needs a list such as poiseuille,laplace,contact_angle")?;
+                for c in v.split(',') {
+                    if !CASES.contains(&c) {
+                        bail!("--only: unknown case `{c}` (use {})", CASES.join(", "));
+                    }
+                    only.push(c.to_string());
+                }
+            }
+            other => bail!(
+                "unknown option `{other}` (use --quick, --out <dir>, --only <cases>, --replot, --peer <csv>)"
+            ),
         }
     }
+    if only.is_empty() {
+        only = CASES.iter().map(|c| c.to_string()).collect();
+    }
+    if replot {
+        return crate::converge_capillary::replot(&out, &only, peer.as_deref());
+    }
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    let cmd = format!(
+        "cargo xtask converge{}{}{} --out {}",
+        if quick { " --quick" } else { "" },
+        match &peer {
+            Some(p) => format!(" --peer {}", p.display()),
+            None => String::new(),
+        },
+        if only.len() < CASES.len() {
+            format!(" --only {}", only.join(","))
+        } else {
+            String::new()
+        },
+        out.display()
+    );
+    let mut report = String::new();
+    if only.iter().any(|c| c == "poiseuille") {
+        report.push_str("## Plane Poiseuille\n\n");
+        report.push_str(&run_poiseuille(quick, &out, &cmd, peer.as_deref())?);
+    }
+    let kernels: &[KernelKind] = if quick {
+        &[KernelKind::Quintic]
+    } else {
+        &KernelKind::ALL
+    };
+    if only.iter().any(|c| c == "laplace") {
+        report.push_str("\n## Static drop (σ)\n\n");
+        report.push_str(&crate::converge_capillary::sweep(
+            crate::converge_capillary::Case::Laplace,
+            kernels,
+            &[8.0, 12.0, 16.0, 24.0],
+            if quick { 200 } else { 300 },
+            &out,
+            &cmd,
+        )?);
+    }
+    if only.iter().any(|c| c == "contact_angle") {
+        report.push_str("\n## Sessile drop (θ)\n\n");
+        report.push_str(&crate::converge_capillary::sweep(
+            crate::converge_capillary::Case::ContactAngle,
+            kernels,
+            &[10.0, 12.0, 16.0, 20.0],
+            if quick { 300 } else { 500 },
+            &out,
+            &cmd,
+        )?);
+    }
+    let md = out.join("converge.md");
+    std::fs::write(&md, &report).with_context(|| format!("writing {}", md.display()))?;
+    println!("{report}");
+    eprintln!("wrote {} and the CSV and plots beside it", md.display());
+    Ok(())
+}
+
+/// The cases `--only` accepts.
+const CASES: [&str; 3] = ["poiseuille", "laplace", "contact_angle"];
+
+/// The Poiseuille sweep: writes `converge.csv`, `.png`, `.svg`; returns its summary.
+fn run_poiseuille(quick: bool, out: &Path, cmd: &str, peer_csv: Option<&Path>) -> Result<String> {
     let resolutions: &[usize] = if quick {
         &[10, 15, 20, 30]
     } else {
@@ -123,11 +208,6 @@ pub fn run(args: &[String]) -> Result<()> {
             }
         }
     }
-    let cmd = format!(
-        "cargo xtask converge{} --out {}",
-        if quick { " --quick" } else { "" },
-        out.display()
-    );
     let csv = out.join("converge.csv");
     let mut text = String::from("kernel,h_over_dx,l_over_dx,particles,steps,wall_s,l2_error\n");
     for p in &points {
@@ -144,20 +224,106 @@ pub fn run(args: &[String]) -> Result<()> {
         );
     }
     std::fs::write(&csv, text).with_context(|| format!("writing {}", csv.display()))?;
-    plot_png(&out.join("converge.png"), &points)?;
-    plot_svg(&out.join("converge.svg"), &points)?;
-    println!("{}", summary(&points, &cmd));
-    eprintln!(
-        "wrote {}, converge.png and converge.svg in {}",
-        csv.display(),
-        out.display()
-    );
-    Ok(())
+    let curve: Vec<CurvePoint> = points
+        .iter()
+        .map(|p| CurvePoint {
+            kernel: p.kernel,
+            h_over_dx: p.h_over_dx,
+            wall_s: p.wall_s,
+            error: 100.0 * p.l2,
+        })
+        .collect();
+    let peer = match peer_csv {
+        Some(p) => read_peer(p)?,
+        None => Vec::new(),
+    };
+    plot(
+        out,
+        "converge",
+        &curve,
+        &poiseuille_plot(peer_points(&peer)),
+    )?;
+    Ok(summary(&points, &peer, cmd))
+}
+
+/// One resolution of PySPH's Poiseuille example as `scripts/peer/pysph_poiseuille.py`
+/// writes it.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PeerRun {
+    n: usize,
+    wall_s: f64,
+    l2: f64,
+}
+
+/// Read the peer CSV (columns `n`, `wall_s`, `l2` found by name).
+pub(crate) fn read_peer(path: &Path) -> Result<Vec<PeerRun>> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut lines = text.lines();
+    let head: Vec<&str> = lines
+        .next()
+        .with_context(|| format!("{}: empty file", path.display()))?
+        .split(',')
+        .collect();
+    let col = |name: &str| {
+        head.iter()
+            .position(|h| *h == name)
+            .with_context(|| format!("{}: no column `{name}`", path.display()))
+    };
+    let (cn, cw, cl) = (col("n")?, col("wall_s")?, col("l2")?);
+    let mut v = Vec::new();
+    for (k, line) in lines.enumerate() {
+        let f: Vec<&str> = line.split(',').collect();
+        let get = |i: usize| {
+            f.get(i)
+                .and_then(|x| x.parse::<f64>().ok())
+                .with_context(|| format!("{}: line {}: `{line}`", path.display(), k + 2))
+        };
+        v.push(PeerRun {
+            n: get(cn)? as usize,
+            wall_s: get(cw)?,
+            l2: get(cl)?,
+        });
+    }
+    Ok(v)
+}
+
+pub(crate) fn peer_points(peer: &[PeerRun]) -> Vec<(f64, f64)> {
+    peer.iter().map(|p| (p.wall_s, 100.0 * p.l2)).collect()
+}
+
+/// Run time at which a sweep first reaches `target` error, interpolated log–log between the
+/// two runs that bracket it (runs sorted by time).
+fn time_to(runs: &[(f64, f64)], target: f64) -> Option<f64> {
+    let mut v = runs.to_vec();
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    if v.first()?.1 <= target {
+        return Some(v[0].0);
+    }
+    v.windows(2).find_map(|w| {
+        let ((t0, e0), (t1, e1)) = (w[0], w[1]);
+        (e0 > target && e1 <= target).then(|| {
+            let f = (target.ln() - e0.ln()) / (e1.ln() - e0.ln());
+            (t0.ln() + f * (t1.ln() - t0.ln())).exp()
+        })
+    })
+}
+
+/// The Poiseuille figure.
+pub(crate) fn poiseuille_plot(peer_measured: Vec<(f64, f64)>) -> PlotSpec {
+    PlotSpec {
+        title: "Plane Poiseuille (Re = 0.0125): L2 error against run time, 1 thread",
+        y_desc: "relative L2 error of v_x (%)",
+        peer: true,
+        peer_measured,
+        floor: 0.1,
+        legend: SeriesLabelPosition::UpperRight,
+    }
 }
 
 /// Markdown summary: per setting, the cheapest run at or below 1 % and the floor; overall
 /// time to 1 % and floor against the quoted peer.
-fn summary(points: &[Point], cmd: &str) -> String {
+fn summary(points: &[Point], peer: &[PeerRun], cmd: &str) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "Produced by `{cmd}` (1 thread).\n");
     let _ = writeln!(
@@ -230,6 +396,39 @@ fn summary(points: &[Point], cmd: &str) -> String {
             100.0 * f.l2,
             f.wall_s,
             100.0 * PYSPH_FLOOR
+        );
+    }
+    if !peer.is_empty() {
+        let runs: Vec<String> = peer
+            .iter()
+            .map(|p| format!("{}: {:.2} % ({:.2} s)", p.n, 100.0 * p.l2, p.wall_s))
+            .collect();
+        let _ = writeln!(
+            s,
+            "\nPySPH's Poiseuille example **measured here** (1 thread, `--peer`), L/Δx: L2 error (run time): {}.",
+            runs.join(", ")
+        );
+        let ours: Vec<(f64, f64)> = points.iter().map(|p| (p.wall_s, p.l2)).collect();
+        let theirs: Vec<(f64, f64)> = peer.iter().map(|p| (p.wall_s, p.l2)).collect();
+        match (time_to(&theirs, 0.01), best) {
+            (Some(t), Some(b)) => {
+                let _ = writeln!(
+                    s,
+                    "PySPH reaches 1 % after {t:.2} s (log–log interpolation between its runs); pfsph's fastest run at or below 1 % took {:.3} s: {:.1}× faster.",
+                    b.wall_s,
+                    t / b.wall_s
+                );
+            }
+            _ => {
+                let _ = writeln!(s, "PySPH does not reach 1 % in the runs given.");
+            }
+        }
+        let pf = peer.iter().map(|p| p.l2).fold(f64::INFINITY, f64::min);
+        let _ = writeln!(
+            s,
+            "PySPH's lowest error in the runs given: {:.3} %; pfsph's: {:.3} %.",
+            100.0 * pf,
+            100.0 * ours.iter().map(|p| p.1).fold(f64::INFINITY, f64::min)
         );
     }
     s
@@ -335,48 +534,104 @@ fn kernel_colour(k: KernelKind) -> RGBColor {
     }
 }
 
-fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, points: &[Point]) -> Result<()>
+/// One point of an error-against-run-time curve; `error` in the plot's display unit.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct CurvePoint {
+    pub kernel: KernelKind,
+    pub h_over_dx: f64,
+    pub wall_s: f64,
+    pub error: f64,
+}
+
+/// What a plot shows.
+pub(crate) struct PlotSpec {
+    pub title: &'static str,
+    pub y_desc: &'static str,
+    /// Draw PySPH's quoted Poiseuille numbers.
+    pub peer: bool,
+    /// PySPH's Poiseuille example measured here (`scripts/peer/measure_pysph.sh`): run time
+    /// (s) and L2 error (%) per resolution; empty when not given.
+    pub peer_measured: Vec<(f64, f64)>,
+    /// Lower end of the error axis at most this (display unit); zero errors are drawn there.
+    pub floor: f64,
+    /// Where the legend goes (the corner the curves leave free).
+    pub legend: SeriesLabelPosition,
+}
+
+/// Write `<stem>.png` and `<stem>.svg` into `out`.
+pub(crate) fn plot(out: &Path, stem: &str, points: &[CurvePoint], spec: &PlotSpec) -> Result<()> {
+    plot_png(&out.join(format!("{stem}.png")), points, spec)?;
+    plot_svg(&out.join(format!("{stem}.svg")), points, spec)
+}
+
+/// Towards white (`t` > 0) or black (`t` < 0) by |t|.
+fn shade(c: RGBColor, t: f64) -> RGBColor {
+    let f = |v: u8| {
+        let v = v as f64;
+        (if t >= 0.0 {
+            v + t * (255.0 - v)
+        } else {
+            v * (1.0 + t)
+        })
+        .round() as u8
+    };
+    RGBColor(f(c.0), f(c.1), f(c.2))
+}
+
+fn draw<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    points: &[CurvePoint],
+    spec: &PlotSpec,
+) -> Result<()>
 where
     DB::ErrorType: 'static,
 {
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("{e:?}");
     root.fill(&WHITE).map_err(e)?;
+    let peer_t = if spec.peer {
+        PYSPH_TIME_TO_1PCT
+    } else {
+        f64::NAN
+    };
+    let pm = &spec.peer_measured;
     let tmin = points
         .iter()
         .map(|p| p.wall_s)
+        .chain(pm.iter().map(|p| p.0))
         .fold(f64::INFINITY, f64::min)
-        .min(PYSPH_TIME_TO_1PCT)
+        .min(peer_t)
         * 0.5;
     let tmax = points
         .iter()
         .map(|p| p.wall_s)
+        .chain(pm.iter().map(|p| p.0))
         .fold(0.0, f64::max)
-        .max(PYSPH_TIME_TO_1PCT)
+        .max(peer_t)
         * 2.0;
+    let shown = |e: f64| e.max(0.5 * spec.floor);
     let emin = points
         .iter()
-        .map(|p| p.l2)
+        .map(|p| shown(p.error))
         .fold(f64::INFINITY, f64::min)
-        .min(1e-3)
+        .min(spec.floor)
         * 0.5;
-    let emax = points.iter().map(|p| p.l2).fold(0.0, f64::max).max(0.02) * 2.0;
+    let emax = points
+        .iter()
+        .map(|p| p.error)
+        .fold(0.0, f64::max)
+        .max(20.0 * spec.floor)
+        * 2.0;
     let mut chart = ChartBuilder::on(&root)
-        .caption(
-            "Plane Poiseuille (Re = 0.0125): L2 error against run time, 1 thread",
-            ("sans-serif", 20),
-        )
+        .caption(spec.title, ("sans-serif", 18))
         .margin(16)
         .x_label_area_size(44)
         .y_label_area_size(64)
-        .build_cartesian_2d(
-            (tmin..tmax).log_scale(),
-            (100.0 * emin..100.0 * emax).log_scale(),
-        )
+        .build_cartesian_2d((tmin..tmax).log_scale(), (emin..emax).log_scale())
         .map_err(e)?;
     chart
         .configure_mesh()
         .x_desc("wall-clock run time (s)")
-        .y_desc("relative L2 error of v_x (%)")
+        .y_desc(spec.y_desc)
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(e)?;
@@ -387,16 +642,17 @@ where
         }
     }
     for (k, hdx) in keys {
-        let c = kernel_colour(k);
-        let width = match hdx as usize {
-            3 => 1,
-            4 => 2,
-            _ => 3,
+        // h/Δx by shade and width: 3 light and thin, 4 as is, 5 dark and thick.
+        let base = kernel_colour(k);
+        let (c, width) = match hdx as usize {
+            3 => (shade(base, 0.55), 1),
+            4 => (base, 2),
+            _ => (shade(base, -0.45), 3),
         };
         let mut v: Vec<(f64, f64)> = points
             .iter()
             .filter(|p| p.kernel == k && p.h_over_dx == hdx)
-            .map(|p| (p.wall_s, 100.0 * p.l2))
+            .map(|p| (p.wall_s, shown(p.error)))
             .collect();
         v.sort_by(|a, b| a.0.total_cmp(&b.0));
         let style = c.stroke_width(width);
@@ -411,13 +667,59 @@ where
     }
     // The peer, quoted from issue 9.
     let grey = RGBColor(90, 90, 90);
+    if spec.peer {
+        draw_peer(&mut chart, tmin, tmax, grey).map_err(e)?;
+    }
+    if !pm.is_empty() {
+        let mut v = pm.clone();
+        v.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let black = RGBColor(20, 20, 20);
+        let style = black.stroke_width(2);
+        chart
+            .draw_series(LineSeries::new(v.clone(), style))
+            .map_err(e)?
+            .label("PySPH TVF example, measured here (1 thread)")
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
+        chart
+            .draw_series(
+                v.iter()
+                    .map(|&pt| TriangleMarker::new(pt, 5, black.filled())),
+            )
+            .map_err(e)?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 12))
+        .position(spec.legend.clone())
+        .draw()
+        .map_err(e)?;
+    root.present().map_err(e)?;
+    Ok(())
+}
+
+type LogChart<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<
+        plotters::coord::combinators::LogCoord<f64>,
+        plotters::coord::combinators::LogCoord<f64>,
+    >,
+>;
+
+fn draw_peer<DB: DrawingBackend>(
+    chart: &mut LogChart<'_, DB>,
+    tmin: f64,
+    tmax: f64,
+    grey: RGBColor,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     chart
         .draw_series(std::iter::once(Cross::new(
             (PYSPH_TIME_TO_1PCT, 1.0),
             7,
             grey.stroke_width(2),
-        )))
-        .map_err(e)?
+        )))?
         .label("PySPH: 1 % at 8.6 s (quoted in issue 9)")
         .legend(move |(x, y)| Cross::new((x + 9, y), 5, grey.stroke_width(2)));
     let dashed = grey.stroke_width(1);
@@ -427,30 +729,20 @@ where
             6,
             4,
             dashed,
-        ))
-        .map_err(e)?
+        ))?
         .label("PySPH floor 0.63 % (quoted in issue 9)")
         .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], dashed));
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 12))
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(e)?;
-    root.present().map_err(e)?;
     Ok(())
 }
 
 /// PNG through the workspace's png-only `image` (as the validate plots do).
-fn plot_png(path: &Path, points: &[Point]) -> Result<()> {
+fn plot_png(path: &Path, points: &[CurvePoint], spec: &PlotSpec) -> Result<()> {
     fonts();
     let (w, h) = (1000u32, 720u32);
     let mut buf = vec![255u8; (w * h * 3) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-        draw(root, points)?;
+        draw(root, points, spec)?;
     }
     let img = image::RgbImage::from_raw(w, h, buf).context("image buffer")?;
     img.save(path)
@@ -458,8 +750,8 @@ fn plot_png(path: &Path, points: &[Point]) -> Result<()> {
     Ok(())
 }
 
-fn plot_svg(path: &Path, points: &[Point]) -> Result<()> {
+fn plot_svg(path: &Path, points: &[CurvePoint], spec: &PlotSpec) -> Result<()> {
     fonts();
     let root = SVGBackend::new(path, (1000, 720)).into_drawing_area();
-    draw(root, points)
+    draw(root, points, spec)
 }

@@ -2,7 +2,8 @@
 //!
 //! * `validate [--quick | --full] [--out <dir>] [--jobs N]`: the drainage phase diagram;
 //! * `bench [--quick] [--json <file>]`: throughput benchmarks;
-//! * `converge [--out <dir>]`: error against run time over resolutions and kernels;
+//! * `converge [--quick] [--out <dir>] [--only <cases>]`: error against run time over
+//!   resolutions, h/Δx and kernels (Poiseuille, static drop σ, sessile drop θ);
 //! * `stress [--quick]`: the stability suite.
 //!
 //! Each task lives in its own module and drives the `pfsph` binary or the workspace crates.
@@ -11,6 +12,7 @@ use anyhow::{Result, bail};
 
 mod bench;
 mod converge;
+mod converge_capillary;
 mod stress;
 mod validate;
 

@@ -11,6 +11,7 @@
 use crate::analytical_map::Strengths;
 use crate::error::CalibrateError;
 use pfsph_core::eos::{Eos, Tait};
+use pfsph_core::kernel::KernelKind;
 use pfsph_core::phases::{Phase, PhaseTable, ViscosityMean};
 use pfsph_core::timestep::TimeStepConfig;
 use serde::Serialize;
@@ -61,13 +62,21 @@ pub struct HarnessParams {
     /// Time-step safety factors.
     #[serde(skip)]
     pub time_step: TimeStepConfig,
+    /// SPH kernel of the density and force sums (the calibration itself does not depend on
+    /// it: the pair-wise force has its own shape).
+    #[serde(serialize_with = "kernel_name")]
+    pub kernel: KernelKind,
+}
+
+fn kernel_name<S: serde::Serializer>(k: &KernelKind, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(k.name())
 }
 
 impl HarnessParams {
     /// Defaults for a scene at σ and Δx (h/Δx = 4), established in docs/calibration.md:
     /// ρ = 1000 kg/m³, Oh_h = [`DROP_OHNESORGE`], equal viscosities (arithmetic mean),
     /// c² = 3σ/(ρhδ), background pressure [`BACKGROUND`] σ/h, Tait γ = 7, the core's
-    /// default time-step factors.
+    /// default time-step factors, the quintic kernel.
     pub fn new(sigma: f64, dx: f64) -> Self {
         Self {
             dx,
@@ -81,6 +90,7 @@ impl HarnessParams {
             background: BACKGROUND,
             gamma: 7.0,
             time_step: TimeStepConfig::default(),
+            kernel: KernelKind::Quintic,
         }
     }
 

@@ -21,9 +21,9 @@ use crate::error::CalibrateError;
 use crate::scene::{HarnessParams, NONWETTING, SOLID, WETTING};
 use crate::static_drop::{RelaxOptions, Sample, capillary_number};
 use pfsph_core::domain::Domain;
-use pfsph_core::kernel::{Kernel, KernelKind, Quintic};
+use pfsph_core::kernel::{Kernel, Quintic};
 use pfsph_core::particles::{Kind, Particles, Vector};
-use pfsph_core::physics::number_density::lattice_number_density;
+use pfsph_core::physics::number_density::lattice_number_density_of;
 use pfsph_core::solver::{Solver, SolverConfig};
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -105,7 +105,7 @@ impl SessileDropSpec {
     }
 }
 
-/// Build the sessile-drop solver (quintic kernel, masses ρ/n₀, solid rows at the bottom of a
+/// Build the sessile-drop solver (the params' kernel, masses ρ/n₀, solid rows at the bottom of a
 /// doubly periodic box, cap centred at x = width/2).
 pub fn build_sessile_drop(spec: &SessileDropSpec) -> Result<Solver<2>, CalibrateError> {
     let g = spec.geometry()?;
@@ -120,8 +120,7 @@ pub fn build_sessile_drop(spec: &SessileDropSpec) -> Result<Solver<2>, Calibrate
         [true, true],
     )?;
     let phases = prm.phase_table(&spec.strengths, true)?;
-    let kernel = Quintic::<2>::new(h)?;
-    let n0 = lattice_number_density(&kernel, dx);
+    let n0 = lattice_number_density_of::<2>(prm.kernel, h, dx)?;
     let mass = prm.rho / n0;
     let alpha = g.alpha_initial_deg.to_radians();
     let centre = Vector::<2>::new(0.5 * g.width, g.wall_y - g.cap_radius * alpha.cos());
@@ -147,7 +146,7 @@ pub fn build_sessile_drop(spec: &SessileDropSpec) -> Result<Solver<2>, Calibrate
             }
         }
     }
-    let mut cfg = SolverConfig::new(KernelKind::Quintic, h, dx, domain, phases);
+    let mut cfg = SolverConfig::new(prm.kernel, h, dx, domain, phases);
     cfg.time_step = prm.time_step;
     cfg.guards.max_density_deviation = 0.3;
     cfg.rest_number_density = Some(n0);

@@ -21,9 +21,8 @@ use crate::line_fit::{LineFit, fit_line};
 use crate::mechanical_pressure::particle_pressures;
 use crate::scene::{HarnessParams, NONWETTING, WETTING};
 use pfsph_core::domain::Domain;
-use pfsph_core::kernel::{Kernel, KernelKind, Quintic};
 use pfsph_core::particles::{Kind, Particles, Vector};
-use pfsph_core::physics::number_density::lattice_number_density;
+use pfsph_core::physics::number_density::lattice_number_density_of;
 use pfsph_core::solver::{Solver, SolverConfig};
 use serde::Serialize;
 use std::time::Instant;
@@ -73,7 +72,7 @@ impl StaticDropSpec {
 
 /// Build the static-drop solver: a periodic box of side L, lattice particles at cell
 /// centres, those within R of the box centre non-wetting, masses m = ρ/n₀ so that the
-/// lattice is at rest density (quintic kernel).
+/// lattice is at rest density (the params' kernel).
 pub fn build_static_drop<const D: usize>(
     spec: &StaticDropSpec,
 ) -> Result<Solver<D>, CalibrateError> {
@@ -85,8 +84,7 @@ pub fn build_static_drop<const D: usize>(
     let l = side as f64 * dx;
     let domain = Domain::<D>::new(Vector::<D>::zeros(), Vector::<D>::repeat(l), [true; D])?;
     let phases = prm.phase_table(&spec.strengths, false)?;
-    let kernel = Quintic::<D>::new(h)?;
-    let n0 = lattice_number_density(&kernel, dx);
+    let n0 = lattice_number_density_of::<D>(prm.kernel, h, dx)?;
     let mass = prm.rho / n0;
     let centre = Vector::<D>::repeat(0.5 * l);
     let r = spec.radius_cells * dx;
@@ -113,7 +111,7 @@ pub fn build_static_drop<const D: usize>(
             lin as u64,
         );
     }
-    let mut cfg = SolverConfig::new(KernelKind::Quintic, h, dx, domain, phases);
+    let mut cfg = SolverConfig::new(prm.kernel, h, dx, domain, phases);
     cfg.time_step = prm.time_step;
     cfg.guards.max_density_deviation = 0.3;
     cfg.rest_number_density = Some(n0);

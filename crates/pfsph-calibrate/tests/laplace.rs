@@ -44,3 +44,33 @@ fn pressure_jump_follows_laplace() {
         );
     }
 }
+
+/// The harness kernel reaches the solver: its config names it and the masses are set from
+/// that kernel's lattice number density (which differs between the kernels, so a harness that
+/// ignored the field would fail here).
+#[test]
+fn harness_kernel_sets_the_solver_kernel_and_rest_density() {
+    use pfsph_calibrate::static_drop::{StaticDropSpec, build_static_drop};
+    use pfsph_core::kernel::KernelKind;
+    use pfsph_core::physics::number_density::lattice_number_density_of;
+    let input = common::input(90.0, 4.0);
+    let cal = analytical(&input).unwrap();
+    let mut seen = Vec::new();
+    for kernel in KernelKind::ALL {
+        let mut params = drop_params(&input);
+        params.kernel = kernel;
+        let spec = StaticDropSpec {
+            params,
+            strengths: cal.strengths(),
+            radius_cells: 8.0,
+            box_cells: None,
+        };
+        let s = build_static_drop::<2>(&spec).unwrap();
+        assert_eq!(s.config().kernel, kernel);
+        let n0 = lattice_number_density_of::<2>(kernel, params.h(), params.dx).unwrap();
+        assert_eq!(s.rest_number_density(), n0);
+        assert_eq!(s.particles().mass[0], params.rho / n0);
+        seen.push(n0);
+    }
+    assert!(seen[0] != seen[1] && seen[1] != seen[2] && seen[0] != seen[2]);
+}

@@ -53,6 +53,19 @@ pub fn totals<const D: usize>(p: &Particles<D>) -> Totals<D> {
     t
 }
 
+/// Σ ½ m |v|² over the non-solid particles (J, or J/m in 2D), summed sequentially in
+/// particle order: deterministic, allocation-free and cheap enough for a guard inside the step
+/// loop. It may differ from [`totals`]' chunked sum in the last bits.
+pub fn kinetic_energy<const D: usize>(p: &Particles<D>) -> f64 {
+    let mut kinetic = 0.0;
+    for ((v, m), k) in p.vel.iter().zip(&p.mass).zip(&p.kind) {
+        if *k != Kind::Solid {
+            kinetic += 0.5 * m * v.norm_squared();
+        }
+    }
+    kinetic
+}
+
 /// Σ m a over fluid particles (N, or N/m in 2D): zero to round-off in a closed periodic box.
 pub fn total_force<const D: usize>(p: &Particles<D>) -> Vector<D> {
     let partial: Vec<Vector<D>> = p
@@ -71,4 +84,46 @@ pub fn total_force<const D: usize>(p: &Particles<D>) -> Vector<D> {
         })
         .collect();
     partial.into_iter().fold(Vector::<D>::zeros(), |a, b| a + b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Three particles, one of them solid: ½(2·(3² + 4²) + 0.5·1²) = 25.25, and the chunked
+    /// totals agree.
+    #[test]
+    fn kinetic_energy_skips_solids_and_matches_totals() {
+        let mut p = Particles::<2>::with_capacity(3);
+        p.push(
+            Vector::<2>::zeros(),
+            Vector::<2>::new(3.0, 4.0),
+            2.0,
+            0,
+            Kind::Fluid,
+            0,
+        );
+        p.push(
+            Vector::<2>::zeros(),
+            Vector::<2>::new(0.0, -1.0),
+            0.5,
+            0,
+            Kind::Fluid,
+            1,
+        );
+        p.push(
+            Vector::<2>::zeros(),
+            Vector::<2>::new(9.0, 9.0),
+            7.0,
+            1,
+            Kind::Solid,
+            2,
+        );
+        assert_eq!(kinetic_energy(&p), 25.25);
+        let t = totals(&p);
+        assert_eq!(t.kinetic_energy, 25.25);
+        assert_eq!(t.count, 2);
+        assert_eq!(t.mass, 2.5);
+        assert_eq!(t.momentum, Vector::<2>::new(6.0, 7.5));
+    }
 }

@@ -892,13 +892,7 @@ impl<const D: usize> Solver<D> {
             .into());
         }
         if g.max_kinetic_energy.is_finite() && self.step.is_multiple_of(ENERGY_CHECK_EVERY) {
-            // A sequential sum in particle order: deterministic and allocation-free.
-            let mut kinetic = 0.0;
-            for i in 0..p.len() {
-                if p.kind[i] != Kind::Solid {
-                    kinetic += 0.5 * p.mass[i] * p.vel[i].norm_squared();
-                }
-            }
+            let kinetic = crate::diagnostics::kinetic_energy(p);
             if kinetic > g.max_kinetic_energy {
                 return Err(GuardError::EnergyExcursion {
                     step: self.step,

@@ -359,6 +359,20 @@ pub fn lattice_number_density<K: Kernel<D>, const D: usize>(kernel: &K, dx: f64)
     sum
 }
 
+/// [`lattice_number_density`] for the kernel named by `kind` with support radius `h`.
+pub fn lattice_number_density_of<const D: usize>(
+    kind: crate::kernel::KernelKind,
+    h: f64,
+    dx: f64,
+) -> Result<f64, crate::error::CoreError> {
+    use crate::kernel::{CubicSpline, KernelKind, Quintic, WendlandC2};
+    Ok(match kind {
+        KernelKind::Quintic => lattice_number_density(&Quintic::<D>::new(h)?, dx),
+        KernelKind::WendlandC2 => lattice_number_density(&WendlandC2::<D>::new(h)?, dx),
+        KernelKind::CubicSpline => lattice_number_density(&CubicSpline::<D>::new(h)?, dx),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
