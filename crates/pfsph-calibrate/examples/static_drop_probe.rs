@@ -56,16 +56,48 @@ fn main() {
     let s = cal.strengths().scaled(env("SF", 1.0 / 1.1095));
     let h = prm.h();
     let l = side as f64 * dx;
-    let domain = Domain::<2>::new(Vector::<2>::zeros(), Vector::<2>::repeat(l), [true; 2]).unwrap();
+    // LATTICE=hex: a triangular lattice of the same number density 1/dx² (spacing
+    // a = dx √(2/√3)), in a box of whole rows (an even number) close to side × side.
+    let hex = std::env::var("LATTICE").is_ok_and(|v| v == "hex");
+    let a = dx * (2.0 / 3f64.sqrt()).sqrt();
+    let (nx, ny, lx, ly) = if hex {
+        let nx = (l / a).round() as usize;
+        let ny = 2 * ((l / (a * 3f64.sqrt() / 2.0)) / 2.0).round() as usize;
+        (nx, ny, nx as f64 * a, ny as f64 * a * 3f64.sqrt() / 2.0)
+    } else {
+        (side, side, l, l)
+    };
+    let domain =
+        Domain::<2>::new(Vector::<2>::zeros(), Vector::<2>::new(lx, ly), [true; 2]).unwrap();
     let phases = prm.phase_table(&s, false).unwrap();
     let kernel = Quintic::<2>::new(h).unwrap();
-    let n0 = lattice_number_density(&kernel, dx);
+    let n0 = if hex {
+        let m = (h / a).ceil() as i64 + 2;
+        let mut sum = 0.0;
+        for j in -m..=m {
+            for i in -m..=m {
+                let x = (i as f64 + 0.5 * (j.rem_euclid(2)) as f64) * a;
+                let y = j as f64 * a * 3f64.sqrt() / 2.0;
+                sum += kernel.w((x * x + y * y).sqrt());
+            }
+        }
+        sum
+    } else {
+        lattice_number_density(&kernel, dx)
+    };
     let mass = prm.rho / n0;
-    let mut p = Particles::<2>::with_capacity(side * side);
+    let mut p = Particles::<2>::with_capacity(nx * ny);
     let mut rng: u64 = 12345;
-    for j in 0..side {
-        for i in 0..side {
-            let mut x = Vector::<2>::new((i as f64 + 0.5) * dx, (j as f64 + 0.5) * dx);
+    for j in 0..ny {
+        for i in 0..nx {
+            let mut x = if hex {
+                Vector::<2>::new(
+                    (i as f64 + 0.25 + 0.5 * (j % 2) as f64) * a,
+                    (j as f64 + 0.5) * a * 3f64.sqrt() / 2.0,
+                )
+            } else {
+                Vector::<2>::new((i as f64 + 0.5) * dx, (j as f64 + 0.5) * dx)
+            };
             let inside = drops
                 .iter()
                 .any(|&(cx, cy, r)| (x - Vector::<2>::new(cx * dx, cy * dx)).norm() < r * dx);
@@ -84,7 +116,7 @@ fn main() {
                 mass,
                 u8::from(inside),
                 Kind::Fluid,
-                (j * side + i) as u64,
+                (j * nx + i) as u64,
             );
         }
     }

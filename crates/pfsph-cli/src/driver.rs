@@ -479,6 +479,10 @@ fn run_dim<const D: usize>(loaded: &LoadedScene, opts: &RunOptions) -> Result<Su
         info,
         flow,
     } = setup::<D>(loaded)?;
+    // Warnings of the set-up (also in summary.json setup.notes and `pfsph check`).
+    for n in info.notes.iter().filter(|n| n.starts_with("warning:")) {
+        eprintln!("pfsph: {n}");
+    }
     let scene = &loaded.scene;
     let formats = &scene.output.formats;
     let mut series_rows = 0u64;

@@ -19,6 +19,7 @@ pub mod energy_budget;
 pub mod hooks;
 pub mod inflow;
 pub mod interface;
+pub mod pinning;
 pub mod setup;
 
 pub use driver::{RunOptions, RunStatus, Summary, run_scene};

@@ -669,6 +669,19 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
         max_mach: s.guards.max_mach,
         max_kinetic_energy: f64::INFINITY,
     };
+    let rest_densities: Vec<f64> = s.fluids.iter().map(|f| f.density).collect();
+    // A body-force-driven scene with pair-wise forces whose largest possible driving stress is
+    // small against the lattice scale σ/h is expected to stay pinned (crate::pinning).
+    if let Some(pi) = crate::pinning::pinning_number(
+        sigma,
+        h,
+        g.as_slice(),
+        (hi - lo).as_slice(),
+        &rest_densities,
+    ) && pi < crate::pinning::PINNING_WARN_BELOW
+    {
+        notes.push(crate::pinning::warning(pi, sigma, h));
+    }
     // The energy guard, where nothing feeds energy in (crate::energy_budget).
     let energy_input = g.norm() > 0.0
         || s.inflow.is_some()

@@ -133,3 +133,40 @@ fn the_judge_rejects_broken_runs() {
     assert!((late / steady - 1.0).abs() < 1e-3, "{late} vs {steady}");
     assert!(stress::poiseuille_startup_ke(g, rho, nu, w, l, 0.0) < 1e-6 * steady);
 }
+
+/// The pinned-flow known issue is announced before the run: every channel case of the
+/// manifest that carries it gets the set-up warning (`pfsph check`, the start of `pfsph run`,
+/// summary.json setup.notes), and the channel cases that flow (Ca = 1) do not.
+#[test]
+fn pinned_flow_cases_are_warned_before_the_run() {
+    let fixtures = stress::fixtures_dir(&root());
+    let cases = stress::load_cases(&fixtures).unwrap();
+    let mut warned = 0;
+    let mut quiet = 0;
+    for c in cases.iter().filter(|c| c.base == "channel.toml") {
+        let text = stress::scene_text(&fixtures, c).unwrap();
+        let file = fixtures.join(format!("{}.toml", stress::sanitize(&c.name)));
+        let loaded = pfsph_io::scene::parse(&text, &file).unwrap();
+        let setup = pfsph_cli::setup::setup::<2>(&loaded).unwrap();
+        let warning = setup
+            .info
+            .notes
+            .iter()
+            .find(|n| n.starts_with("warning: pinned flow expected"));
+        let pinned = c
+            .known_issue
+            .as_deref()
+            .is_some_and(|k| k.starts_with("pinned flow"));
+        if pinned {
+            assert!(warning.is_some(), "{}: no pinned-flow warning", c.name);
+            warned += 1;
+        } else if c.name == "Ca=1" {
+            assert!(warning.is_none(), "{}: warned: {warning:?}", c.name);
+            quiet += 1;
+        }
+    }
+    assert!(
+        warned >= 5 && quiet == 1,
+        "warned {warned}, unwarned Ca=1 {quiet}"
+    );
+}
