@@ -331,13 +331,7 @@ fn summary(points: &[Point], peer: &[PeerRun], cmd: &str) -> String {
         "| kernel | h/Δx | L/Δx: L2 error (run time s) | fastest run ≤ 1 % (s) | lowest error |"
     );
     let _ = writeln!(s, "|---|---|---|---|---|");
-    let mut keys: Vec<(KernelKind, f64)> = Vec::new();
-    for p in points {
-        if !keys.contains(&(p.kernel, p.h_over_dx)) {
-            keys.push((p.kernel, p.h_over_dx));
-        }
-    }
-    for (k, hdx) in keys {
+    for (k, hdx) in settings(points.iter().map(|p| (p.kernel, p.h_over_dx))) {
         let v: Vec<&Point> = points
             .iter()
             .filter(|p| p.kernel == k && p.h_over_dx == hdx)
@@ -534,6 +528,17 @@ fn kernel_colour(k: KernelKind) -> RGBColor {
     }
 }
 
+/// The distinct (kernel, h/Δx) settings of a sweep, in order of first appearance.
+pub(crate) fn settings(keys: impl Iterator<Item = (KernelKind, f64)>) -> Vec<(KernelKind, f64)> {
+    let mut v: Vec<(KernelKind, f64)> = Vec::new();
+    for k in keys {
+        if !v.contains(&k) {
+            v.push(k);
+        }
+    }
+    v
+}
+
 /// One point of an error-against-run-time curve; `error` in the plot's display unit.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct CurvePoint {
@@ -635,13 +640,7 @@ where
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(e)?;
-    let mut keys: Vec<(KernelKind, f64)> = Vec::new();
-    for p in points {
-        if !keys.contains(&(p.kernel, p.h_over_dx)) {
-            keys.push((p.kernel, p.h_over_dx));
-        }
-    }
-    for (k, hdx) in keys {
+    for (k, hdx) in settings(points.iter().map(|p| (p.kernel, p.h_over_dx))) {
         // h/Δx by shade and width: 3 light and thin, 4 as is, 5 dark and thick.
         let base = kernel_colour(k);
         let (c, width) = match hdx as usize {

@@ -330,13 +330,7 @@ fn summary(case: Case, points: &[CapPoint], cmd: &str) -> String {
         "| kernel | h/Δx | {res}: {what} (run time s, Ca max) | lowest error ({unit}) |"
     );
     let _ = writeln!(s, "|---|---|---|---|");
-    let mut keys: Vec<(KernelKind, f64)> = Vec::new();
-    for p in points {
-        if !keys.contains(&(p.kernel, p.h_over_dx)) {
-            keys.push((p.kernel, p.h_over_dx));
-        }
-    }
-    for (k, hdx) in keys {
+    for (k, hdx) in crate::converge::settings(points.iter().map(|p| (p.kernel, p.h_over_dx))) {
         let v: Vec<&CapPoint> = points
             .iter()
             .filter(|p| p.kernel == k && p.h_over_dx == hdx)
