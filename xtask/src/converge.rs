@@ -22,8 +22,7 @@
 //! `--out` (default `target/converge`). `--replot` redraws the figures from the CSV files.
 
 use anyhow::{Context, Result, anyhow, bail};
-use pfsph_core::kernel::{CubicSpline, Quintic, WendlandC2};
-use pfsph_core::physics::number_density::lattice_number_density;
+use pfsph_core::physics::number_density::lattice_number_density_of;
 use pfsph_core::prelude::*;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -129,27 +128,13 @@ pub fn run(args: &[String]) -> Result<()> {
     } else {
         &KernelKind::ALL
     };
-    if only.iter().any(|c| c == "laplace") {
-        report.push_str("\n## Static drop (σ)\n\n");
-        report.push_str(&crate::converge_capillary::sweep(
-            crate::converge_capillary::Case::Laplace,
-            kernels,
-            &[8.0, 12.0, 16.0, 24.0],
-            if quick { 200 } else { 300 },
-            &out,
-            &cmd,
-        )?);
-    }
-    if only.iter().any(|c| c == "contact_angle") {
-        report.push_str("\n## Sessile drop (θ)\n\n");
-        report.push_str(&crate::converge_capillary::sweep(
-            crate::converge_capillary::Case::ContactAngle,
-            kernels,
-            &[10.0, 12.0, 16.0, 20.0],
-            if quick { 300 } else { 500 },
-            &out,
-            &cmd,
-        )?);
+    for case in crate::converge_capillary::Case::ALL {
+        if only.iter().any(|c| c == case.name()) {
+            report.push_str(&format!("\n## {}\n\n", case.heading()));
+            report.push_str(&crate::converge_capillary::sweep(
+                case, kernels, quick, &out, &cmd,
+            )?);
+        }
     }
     let md = out.join("converge.md");
     std::fs::write(&md, &report).with_context(|| format!("writing {}", md.display()))?;
@@ -460,11 +445,7 @@ fn poiseuille(kernel: KernelKind, h_over_dx: f64, ny: usize) -> Result<Point> {
         ViscosityMean::Arithmetic,
         None,
     )?;
-    let n0 = match kernel {
-        KernelKind::Quintic => lattice_number_density(&Quintic::<2>::new(h)?, dx),
-        KernelKind::WendlandC2 => lattice_number_density(&WendlandC2::<2>::new(h)?, dx),
-        KernelKind::CubicSpline => lattice_number_density(&CubicSpline::<2>::new(h)?, dx),
-    };
+    let n0 = lattice_number_density_of::<2>(kernel, h, dx)?;
     let mut p = Particles::<2>::with_capacity(nx * (ny + 2 * layers));
     let mut id = 0;
     for j in 0..(ny + 2 * layers) {

@@ -46,6 +46,43 @@ pub enum Case {
 }
 
 impl Case {
+    /// Both cases, in report order.
+    pub const ALL: [Case; 2] = [Case::Laplace, Case::ContactAngle];
+
+    /// The `--only` name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Case::Laplace => "laplace",
+            Case::ContactAngle => "contact_angle",
+        }
+    }
+
+    /// The report heading.
+    pub fn heading(self) -> &'static str {
+        match self {
+            Case::Laplace => "Static drop (σ)",
+            Case::ContactAngle => "Sessile drop (θ)",
+        }
+    }
+
+    /// Drop resolutions swept: R/Δx, or R_eq/Δx (at least 2h/Δx for the sessile drop).
+    fn resolutions(self) -> &'static [f64] {
+        match self {
+            Case::Laplace => &[8.0, 12.0, 16.0, 24.0],
+            Case::ContactAngle => &[10.0, 12.0, 16.0, 20.0],
+        }
+    }
+
+    /// Steps per Δx of drop radius (`--quick`: fewer).
+    fn steps_per_radius(self, quick: bool) -> u64 {
+        match (self, quick) {
+            (Case::Laplace, true) => 200,
+            (Case::Laplace, false) => 300,
+            (Case::ContactAngle, true) => 300,
+            (Case::ContactAngle, false) => 500,
+        }
+    }
+
     fn file_stem(self) -> &'static str {
         match self {
             Case::Laplace => "converge_laplace",
@@ -150,11 +187,11 @@ fn contact(kernel: KernelKind, h_over_dx: f64, r_eq_cells: f64, spr: u64) -> Res
 pub fn sweep(
     case: Case,
     kernels: &[KernelKind],
-    resolutions: &[f64],
-    steps_per_radius: u64,
+    quick: bool,
     out: &Path,
     cmd: &str,
 ) -> Result<String> {
+    let steps_per_radius = case.steps_per_radius(quick);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()
@@ -162,7 +199,7 @@ pub fn sweep(
     let mut points = Vec::new();
     for &kernel in kernels {
         for h_over_dx in [3.0, 4.0, 5.0] {
-            for &res in resolutions {
+            for &res in case.resolutions() {
                 let p = pool
                     .install(|| match case {
                         Case::Laplace => laplace(kernel, h_over_dx, res, steps_per_radius),
@@ -278,13 +315,13 @@ pub fn replot(out: &Path, cases: &[String], peer: Option<&Path>) -> Result<()> {
                 100.0,
                 6,
             ),
-            "laplace" => {
-                let (s, f) = plot_spec(Case::Laplace);
-                (Case::Laplace.file_stem(), s, f, 8)
-            }
-            _ => {
-                let (s, f) = plot_spec(Case::ContactAngle);
-                (Case::ContactAngle.file_stem(), s, f, 8)
+            name => {
+                let case = Case::ALL
+                    .into_iter()
+                    .find(|k| k.name() == name)
+                    .with_context(|| format!("--replot: unknown case `{name}`"))?;
+                let (s, f) = plot_spec(case);
+                (case.file_stem(), s, f, 8)
             }
         };
         let path = out.join(format!("{stem}.csv"));

@@ -8,7 +8,9 @@
 //!
 //! Each task lives in its own module and drives the `pfsph` binary or the workspace crates.
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
+use std::path::{Path, PathBuf};
+use std::process::Command;
 
 mod bench;
 mod converge;
@@ -29,4 +31,48 @@ fn main() -> Result<()> {
         "stress" => stress::run(rest),
         other => bail!("unknown task `{other}`: use validate, bench, converge or stress"),
     }
+}
+
+/// The workspace root (the parent of this crate).
+pub(crate) fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."))
+}
+
+/// Cargo's target folder: `CARGO_TARGET_DIR` (relative to the root) or `<root>/target`.
+pub(crate) fn target_dir(root: &Path) -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .map(|p| if p.is_absolute() { p } else { root.join(p) })
+        .unwrap_or_else(|| root.join("target"))
+}
+
+/// Build the release `pfsph` binary of the workspace and return its path.
+pub(crate) fn build_pfsph(root: &Path) -> Result<PathBuf> {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let status = Command::new(cargo)
+        .current_dir(root)
+        .args([
+            "build",
+            "--release",
+            "--quiet",
+            "-p",
+            "pfsph-cli",
+            "--bin",
+            "pfsph",
+        ])
+        .status()
+        .context("running cargo build")?;
+    if !status.success() {
+        bail!("cargo build of the pfsph binary failed");
+    }
+    let bin = target_dir(root)
+        .join("release")
+        .join(format!("pfsph{}", std::env::consts::EXE_SUFFIX));
+    if !bin.is_file() {
+        bail!("{} was not built", bin.display());
+    }
+    Ok(bin)
 }

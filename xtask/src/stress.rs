@@ -15,7 +15,6 @@ use anyhow::{Context, Result, bail};
 use serde_json::{Value, json};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 #[path = "../../crates/pfsph-cli/tests/support/stress.rs"]
 mod cases;
@@ -64,50 +63,13 @@ fn parse(args: &[String]) -> Result<Options> {
     Ok(o)
 }
 
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .map(Path::to_path_buf)
-        .unwrap_or_else(|| PathBuf::from("."))
-}
-
-fn target_dir(root: &Path) -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .map(|p| if p.is_absolute() { p } else { root.join(p) })
-        .unwrap_or_else(|| root.join("target"))
-}
-
 fn build_pfsph(root: &Path) -> Result<PathBuf> {
     // A prebuilt binary (e.g. to stress a release build elsewhere, or while the workspace is
     // being edited): `PFSPH_STRESS_BIN=/path/to/pfsph cargo xtask stress`.
     if let Some(bin) = std::env::var_os("PFSPH_STRESS_BIN") {
         return Ok(PathBuf::from(bin));
     }
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let status = Command::new(cargo)
-        .current_dir(root)
-        .args([
-            "build",
-            "--release",
-            "--quiet",
-            "-p",
-            "pfsph-cli",
-            "--bin",
-            "pfsph",
-        ])
-        .status()
-        .context("running cargo build")?;
-    if !status.success() {
-        bail!("cargo build of the pfsph binary failed");
-    }
-    let bin = target_dir(root)
-        .join("release")
-        .join(format!("pfsph{}", std::env::consts::EXE_SUFFIX));
-    if !bin.is_file() {
-        bail!("{} was not built", bin.display());
-    }
-    Ok(bin)
+    crate::build_pfsph(root)
 }
 
 /// A case from the manifest plus its `known_issue`, if any.
@@ -251,12 +213,12 @@ fn md_escape(s: &str) -> String {
 /// Entry point.
 pub fn run(args: &[String]) -> Result<()> {
     let opts = parse(args)?;
-    let root = root();
+    let root = crate::root();
     let fixtures = cases::fixtures_dir(&root);
     let out = opts
         .out
         .clone()
-        .unwrap_or_else(|| target_dir(&root).join("stress"));
+        .unwrap_or_else(|| crate::target_dir(&root).join("stress"));
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     let (planned, sweeps) = load(&fixtures)?;
     let bin = build_pfsph(&root)?;

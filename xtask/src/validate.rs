@@ -113,10 +113,6 @@ pub struct PointResult {
     pub pattern: Option<PathBuf>,
 }
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
 fn arg_value<'a>(args: &'a [String], key: &str) -> Option<&'a str> {
     args.iter()
         .position(|a| a == key)
@@ -133,7 +129,11 @@ pub fn run(args: &[String]) -> Result<()> {
     };
     let out = arg_value(args, "--out")
         .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("runs").join(format!("validate_{}", tier.name)));
+        .unwrap_or_else(|| {
+            crate::root()
+                .join("runs")
+                .join(format!("validate_{}", tier.name))
+        });
     let jobs: usize = arg_value(args, "--jobs")
         .map(|s| s.parse())
         .transpose()?
@@ -149,7 +149,7 @@ pub fn run(args: &[String]) -> Result<()> {
             );
         }
     }
-    let template_path = root().join(tier.template);
+    let template_path = crate::root().join(tier.template);
     let template = std::fs::read_to_string(&template_path)
         .with_context(|| format!("reading {}", template_path.display()))?;
     let template: toml::Table = toml::from_str(&template)
@@ -186,25 +186,7 @@ pub fn run(args: &[String]) -> Result<()> {
     }
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     eprintln!("xtask validate: building pfsph (release)");
-    let status = Command::new(env!("CARGO"))
-        .args([
-            "build",
-            "--release",
-            "--quiet",
-            "-p",
-            "pfsph-cli",
-            "--bin",
-            "pfsph",
-        ])
-        .current_dir(root())
-        .status()?;
-    if !status.success() {
-        bail!("building pfsph failed");
-    }
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("target"));
-    let pfsph = target.join("release").join("pfsph");
+    let pfsph = crate::build_pfsph(&crate::root())?;
     eprintln!(
         "xtask validate: {} tier, {} points, about {:.2e} particle-steps in all, {jobs} at a time, into {}",
         tier.name,

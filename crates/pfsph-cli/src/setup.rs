@@ -534,12 +534,8 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
 
     // Rest number density of the lattice: masses are ρ₀/n₀ so the initial lattice is exactly
     // at rest density and background pressure.
-    let n0 = match kernel {
-        KernelKind::Quintic => lattice_n0(Quintic::<D>::new(h), dx),
-        KernelKind::WendlandC2 => lattice_n0(WendlandC2::<D>::new(h), dx),
-        KernelKind::CubicSpline => lattice_n0(CubicSpline::<D>::new(h), dx),
-    }
-    .map_err(core_err("kernel"))?;
+    let n0 = pfsph_core::physics::number_density::lattice_number_density_of::<D>(kernel, h, dx)
+        .map_err(core_err("kernel"))?;
 
     // Pair-wise cohesion needs a background pressure (docs/calibration.md), and so do open
     // boundaries, whose outlet would otherwise sit at zero pressure and let the tensile
@@ -808,13 +804,4 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
         info,
         flow,
     })
-}
-
-fn lattice_n0<K: Kernel<D>, const D: usize>(
-    k: Result<K, CoreError>,
-    dx: f64,
-) -> Result<f64, CoreError> {
-    Ok(pfsph_core::physics::number_density::lattice_number_density(
-        &k?, dx,
-    ))
 }
