@@ -40,12 +40,13 @@ fn entry(s: &Summary, prefix: &str) -> f64 {
         .value
 }
 
-/// The reduced Laplace scene: `configs/laplace_drop.toml` in a smaller box (80 × 80 Δx
-/// instead of 96 × 96) with drops of R = 15, 12.5, 10 and 8 Δx (instead of 17, 13, 10, 7), a
+/// The reduced Laplace scene: `configs/laplace_drop.toml` (Wendland C2 kernel, background
+/// pressure 96 σ/h) in a smaller box (80 × 80 Δx instead of 96 × 96) with drops of R = 15,
+/// 12.5, 10 and 8 Δx (instead of 17, 13, 10, 7), centred off the lattice's symmetry points, a
 /// shorter run (16 000 steps instead of 32 000) and both viscosities halved (Oh_h = 0.5,
 /// which relaxes faster); same interface and numerics. Measured by this test (2 threads,
-/// 95 s): σ_mech = 1.025 σ, R² = 0.9972, no misplaced particle, width 0.375 h, spurious
-/// Ca 1.82e-3 over the second half (decaying, growth factor 0.72).
+/// 57 s): σ_mech = 1.001 σ, R² = 0.9999, no misplaced particle, width 0.125 h, spurious
+/// Ca 3.8e-4 over the second half (decaying, growth factor 0.15).
 fn reduced_laplace() -> String {
     let full = std::fs::read_to_string(common::config("laplace_drop.toml")).unwrap();
     let head = &full[..full.find("[[region]]").expect("regions")];
@@ -73,12 +74,13 @@ const LAPLACE_FULL_END: &str = "end = 8.5e-3";
 const LAPLACE_REDUCED_END: &str = "end = 4.267e-3";
 const FULL_VISCOSITY: &str = "viscosity = 0.0346 ";
 const REDUCED_VISCOSITY: &str = "viscosity = 0.01732";
-/// Drop centres and radii in lattice spacings.
+/// Drop centres and radii in lattice spacings (centres off the lattice's symmetry points,
+/// as in the full scene).
 const LAPLACE_REDUCED_DROPS: [(f64, f64, f64); 4] = [
-    (20.0, 20.0, 15.0),
-    (60.0, 20.0, 12.5),
-    (20.0, 60.0, 10.0),
-    (60.0, 60.0, 8.0),
+    (20.3, 20.15, 15.0),
+    (60.1, 20.4, 12.5),
+    (20.27, 60.61, 10.0),
+    (59.8, 60.33, 8.0),
 ];
 
 /// The reduced Laplace run, shared by the tests below (run once).
@@ -132,16 +134,60 @@ fn reduced_laplace_spurious_currents_do_not_grow() {
     );
 }
 
-/// Issue 3's bound on the spurious currents, μ|v|max/σ < 1e-3, is not met yet (1.8e-3 in
-/// this reduced scene, 2.7e-3 in configs/laplace_drop.toml; docs/calibration.md §11 lists
-/// what was tried). Kept as a test that fails today so that `cargo test -- --ignored` shows
-/// when a change to the core meets it.
+/// Issue 3's bound on the spurious currents, μ|v|max/σ < 1e-3 over the second half (3.8e-4
+/// in this reduced scene, 1.2e-4 in configs/laplace_drop.toml; with the quintic kernel and
+/// the default background pressure it was 1.8e-3 and 2.7e-3: docs/calibration.md § 11).
 #[test]
-#[ignore = "known open issue: spurious currents 1.8e-3 > 1e-3 (docs/calibration.md §11)"]
 fn reduced_laplace_spurious_currents_below_1e3() {
     let s = laplace();
     let ca = entry(s, "spurious currents: max");
     assert!(ca < 1e-3, "spurious Ca = {ca} over the second half");
+}
+
+/// The reduced scene with one fluid's viscosity divided by 100 (the other keeps Oh_h = 0.5
+/// and the time step): μ_n/μ_w = 0.01 (the drops at Oh_h = 0.005) and 100 (the surrounding
+/// fluid at Oh_h = 0.005). Issue 3: the drop test also passes at these ratios. At 100 the
+/// run is twice as long (32 000 steps): the drops ring in the nearly inviscid surrounding
+/// fluid, and over the standard 16 000 steps the largest μ|v|/σ of the second half is
+/// 2.2e-3, still decaying (growth factor 0.26), as in the full scene (docs/validation.md).
+fn reduced_laplace_at_ratio(ratio: f64) -> Summary {
+    let text = reduced_laplace();
+    let low = "viscosity = 0.0001732";
+    // The first `viscosity` line is the wetting (surrounding) fluid's, the second the drops'.
+    let (first, second) = text.split_at(text.rfind(REDUCED_VISCOSITY).expect("two fluids"));
+    let text = if ratio < 1.0 {
+        format!("{first}{}", second.replacen(REDUCED_VISCOSITY, low, 1))
+    } else {
+        format!("{}{second}", first.replacen(REDUCED_VISCOSITY, low, 1))
+    };
+    assert_eq!(text.matches(low).count(), 1);
+    let text = if ratio > 1.0 {
+        assert!(text.contains(LAPLACE_REDUCED_END));
+        text.replace(LAPLACE_REDUCED_END, "end = 8.533e-3")
+    } else {
+        text
+    };
+    run_text(&format!("laplace_reduced_ratio_{ratio}"), &text)
+}
+
+#[test]
+fn reduced_laplace_holds_at_viscosity_ratios_0_01_and_100() {
+    for ratio in [0.01, 100.0] {
+        let s = reduced_laplace_at_ratio(ratio);
+        let slope = entry(&s, "laplace: σ = slope of the mechanical-pressure jump");
+        let r2 = entry(&s, "laplace: R² of the mechanical");
+        let ca = entry(&s, "spurious currents: max");
+        let growth = entry(&s, "spurious currents: growth factor");
+        let misplaced = entry(&s, "immiscibility: particles more than h");
+        let width = entry(&s, "immiscibility: interface thickness");
+        let what = format!(
+            "μ_n/μ_w = {ratio}: σ = {slope} N/m, R² = {r2}, Ca = {ca}, growth {growth}, misplaced {misplaced}, width {width} h"
+        );
+        assert!((slope / 0.03 - 1.0).abs() < 0.05 && r2 > 0.99, "{what}");
+        assert!(ca < 1e-3 && growth <= 1.0, "{what}");
+        assert!(misplaced == 0.0 && width > 0.0 && width < 1.0, "{what}");
+        eprintln!("{what}");
+    }
 }
 
 #[test]
@@ -175,7 +221,9 @@ fn contact_angle_scene_reproduces_its_angle() {
 }
 
 fn calibrate_refusal(sigma: f64, theta: f64) -> String {
-    match pfsph::cli::commands::calibrate::calibrate(sigma, theta, 1e-5, 4.0, false, false) {
+    match pfsph::cli::commands::calibrate::calibrate(
+        sigma, theta, 1e-5, 4.0, "quintic", false, false,
+    ) {
         Ok(r) => panic!("σ = {sigma}, θ = {theta} accepted: {r:?}"),
         Err(e) => format!("{e:#}"),
     }
@@ -200,10 +248,38 @@ fn calibrate_refuses_bad_input_naming_the_value() {
     // The end points of [0°, 180°] are valid.
     for theta in [0.0, 180.0] {
         assert!(
-            pfsph::cli::commands::calibrate::calibrate(0.03, theta, 1e-5, 4.0, false, false)
-                .is_ok()
+            pfsph::cli::commands::calibrate::calibrate(
+                0.03, theta, 1e-5, 4.0, "quintic", false, false
+            )
+            .is_ok()
         );
     }
+    // An unknown kernel is named, with the choices.
+    let e =
+        pfsph::cli::commands::calibrate::calibrate(0.03, 60.0, 1e-5, 4.0, "gaussian", false, false)
+            .unwrap_err();
+    assert_eq!(
+        format!("{e:#}"),
+        "--kernel \"gaussian\" is not a kernel: use one of quintic, wendland_c2, cubic_spline"
+    );
+}
+
+#[test]
+fn calibrate_applies_the_recorded_correction_of_its_own_kernel_only() {
+    let cal = |k: &str| {
+        pfsph::cli::commands::calibrate::calibrate(0.03, 60.0, 1e-5, 4.0, k, false, false).unwrap()
+    };
+    // The quintic has a recorded correction (f_σ = 1.1095): its strengths are those of
+    // σ/f_σ. The Wendland C2 has none: the lattice-sum map, uncorrected.
+    let (q, w) = (cal("quintic"), cal("wendland_c2"));
+    assert_eq!(q.map, "corrected");
+    assert_eq!(w.map, "analytical");
+    assert!(
+        (w.s_nn / q.s_nn - 1.1095).abs() < 0.02,
+        "{} {}",
+        w.s_nn,
+        q.s_nn
+    );
 }
 
 fn scene_refusal(text: &str) -> String {
@@ -232,6 +308,26 @@ fn scenes_refuse_bad_interface_input_naming_the_value() {
     assert_ne!(sigma, base);
     let m = scene_refusal(&sigma);
     assert!(m.contains("interface.sigma") && m.contains("-0.03"), "{m}");
+    // `calibration = "measured"` with a kernel that has no recorded correction.
+    let wendland = base
+        .replacen(
+            "h_over_dx = 4.0\n",
+            "h_over_dx = 4.0\nkernel = \"wendland_c2\"\n",
+            1,
+        )
+        .replacen(
+            "[interface]\n",
+            "[interface]\ncalibration = \"measured\"\n",
+            1,
+        );
+    assert_eq!(wendland.matches("wendland_c2").count(), 1);
+    assert_eq!(wendland.matches("calibration = \"measured\"").count(), 1);
+    let m = scene_refusal(&wendland);
+    assert!(
+        m.contains("interface.calibration")
+            && m.contains("no measured correction is recorded for 2D at h/Δx = 4, κ = 0.5 with the wendland_c2 kernel"),
+        "{m}"
+    );
 }
 
 /// `interface.kappa` sets the free-parameter convention s_nw = κ s_nn = κ s_ww with σ kept:

@@ -1,7 +1,7 @@
 //! The measurement tables of docs/calibration.md.
 //!
 //! `cargo run --release -p pfsph-calibrate --example calibration_tables -- SECTION`, with
-//! SECTION one of `lattice`, `laplace H K` (H = h/Δx, K = κ), `kappa K`, `kappa_scan`,
+//! SECTION one of `lattice`, `laplace H K` (H = h/Δx, K = κ), `kappa K`, `kappa_scan`, `measure [KERNEL]`,
 //! `background`, `numerics_scan`, `measure`, `viscosity`, `spurious K`, `pinning`. Every
 //! number is computed here from the solver; nothing is stored. docs/calibration.md records
 //! the output.
@@ -17,6 +17,7 @@ use pfsph_calibrate::static_drop::{
     RelaxOptions, StaticDropSpec, build_static_drop, run_static_drop,
 };
 use pfsph_calibrate::{CalibrationInput, Convention};
+use pfsph_core::kernel::KernelKind;
 use pfsph_core::particles::Vector;
 use pfsph_core::phases::ViscosityMean;
 
@@ -108,8 +109,16 @@ fn main() {
         "kappa" => laplace(4.0, arg(2, 0.5)),
         "measure" => {
             // Measure at σ = 0.01 N/m, θ = 90°, Δx = 10 µm; then verify the corrected map at
-            // another σ, Δx and an angle outside the table.
-            let inp = input(4.0, 0.5);
+            // another σ, Δx and an angle outside the table. `measure wendland_c2` measures
+            // with that kernel instead of the quintic.
+            let inp = CalibrationInput {
+                kernel: match std::env::args().nth(2).as_deref() {
+                    Some("wendland_c2") => KernelKind::WendlandC2,
+                    Some("cubic_spline") => KernelKind::CubicSpline,
+                    _ => KernelKind::Quintic,
+                },
+                ..input(4.0, 0.5)
+            };
             let m = measure(&inp, &MeasureOptions::standard()).unwrap();
             println!(
                 "measure: sigma_measured/sigma = {:.4} (R^2 {:.5}, intercept {:.4} sigma/h), Ca_max {:.2e} growing {}",

@@ -8,7 +8,7 @@ use pfsph_calibrate::scene::HarnessParams;
 use pfsph_core::domain::Domain;
 use pfsph_core::kernel::{Kernel, KernelKind, Quintic};
 use pfsph_core::particles::{Kind, Particles, Vector};
-use pfsph_core::physics::number_density::lattice_number_density;
+use pfsph_core::physics::number_density::lattice_number_density_of;
 use pfsph_core::solver::{Solver, SolverConfig};
 
 fn env(name: &str, d: f64) -> f64 {
@@ -71,6 +71,13 @@ fn main() {
         Domain::<2>::new(Vector::<2>::zeros(), Vector::<2>::new(lx, ly), [true; 2]).unwrap();
     let phases = prm.phase_table(&s, false).unwrap();
     let kernel = Quintic::<2>::new(h).unwrap();
+    // KERNEL=wendland|cubic (default quintic; LATTICE=hex uses the quintic sum).
+    let kind = match std::env::var("KERNEL").as_deref() {
+        Ok("wendland") => KernelKind::WendlandC2,
+        Ok("cubic") => KernelKind::CubicSpline,
+        _ => KernelKind::Quintic,
+    };
+    prm.kernel = kind;
     let n0 = if hex {
         let m = (h / a).ceil() as i64 + 2;
         let mut sum = 0.0;
@@ -83,7 +90,7 @@ fn main() {
         }
         sum
     } else {
-        lattice_number_density(&kernel, dx)
+        lattice_number_density_of::<2>(kind, h, dx).unwrap()
     };
     let mass = prm.rho / n0;
     let mut p = Particles::<2>::with_capacity(nx * ny);
@@ -120,13 +127,71 @@ fn main() {
             );
         }
     }
-    let mut cfg = SolverConfig::new(KernelKind::Quintic, h, dx, domain, phases);
+    let mut cfg = SolverConfig::new(kind, h, dx, domain, phases);
     cfg.time_step = prm.time_step;
     cfg.guards.max_density_deviation = 0.3;
     cfg.rest_number_density = Some(n0);
     cfg.relaxation_steps = env("RELAX", 0.0) as u64;
-    let mut solver = Solver::new(cfg, p).unwrap();
+    // QUENCH=N: N steps of quenched dynamics first (viscosity of Ohnesorge QOH; every
+    // velocity zeroed whenever the conservative power sum m a.v turns negative), then the
+    // run proper from that state at rest.
+    let quench = env("QUENCH", 0.0) as u64;
     let mu = [prm.mu_w(), prm.mu_n()];
+    let mut solver = if quench > 0 {
+        let mut qprm = prm;
+        qprm.ohnesorge = env("QOH", 0.01);
+        let mut qcfg = cfg.clone();
+        qcfg.phases = qprm.phase_table(&s, false).unwrap();
+        qcfg.time_step = qprm.time_step;
+        let mut q = Solver::new(qcfg, p).unwrap();
+        let mut zeroed = 0;
+        // FIRE (Bitzek et al. 2006) at fixed Δt.
+        let (mut alpha, mut npos) = (0.1, 0u64);
+        for k in 1..=quench {
+            q.step().unwrap();
+            let pm = q.particles_mut();
+            let (mut pw, mut vv, mut ff) = (0.0, 0.0, 0.0);
+            for i in 0..pm.len() {
+                let f = pm.acc[i] * pm.mass[i];
+                pw += f.dot(&pm.vel[i]);
+                vv += pm.vel[i].norm_squared();
+                ff += f.norm_squared();
+            }
+            if pw <= 0.0 {
+                pm.vel.iter_mut().for_each(|v| *v = Vector::<2>::zeros());
+                zeroed += 1;
+                alpha = 0.1;
+                npos = 0;
+            } else {
+                let scale = alpha * (vv / ff.max(1e-300)).sqrt();
+                for i in 0..pm.len() {
+                    let f = pm.acc[i] * pm.mass[i];
+                    pm.vel[i] = pm.vel[i] * (1.0 - alpha) + f * scale;
+                }
+                npos += 1;
+                if npos > 5 {
+                    alpha *= 0.99;
+                }
+            }
+            if k % every == 0 {
+                let pm = q.particles();
+                let ca = (0..pm.len())
+                    .map(|i| mu[pm.phase[i] as usize] * pm.vel[i].norm() / sigma)
+                    .fold(0.0, f64::max);
+                println!("# quench {k} Ca {ca:.3e} zeroed {zeroed}");
+            }
+        }
+        let mut st = q.state();
+        st.particles
+            .vel
+            .iter_mut()
+            .for_each(|v| *v = Vector::<2>::zeros());
+        st.time = 0.0;
+        st.step = 0;
+        Solver::from_state(cfg, st).unwrap()
+    } else {
+        Solver::new(cfg, p).unwrap()
+    };
     println!(
         "# box {side} drops {drops_s} bg {} sound {} gamma {} oh {} ratio {} dt {:.3e} ({})",
         prm.background,

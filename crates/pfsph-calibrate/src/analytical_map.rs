@@ -23,6 +23,7 @@
 use crate::correction::Correction;
 use crate::error::CalibrateError;
 use crate::lattice_sum::{Orientation, lattice_lambda_coefficient};
+use pfsph_core::kernel::KernelKind;
 use serde::Serialize;
 
 /// Default h/Δx.
@@ -112,6 +113,11 @@ pub struct CalibrationInput {
     pub dim: Dim,
     /// The convention for the free strengths.
     pub convention: Convention,
+    /// SPH kernel of the runs the strengths are for. The analytical map does not depend on
+    /// it (the pair-wise force has its own shape); a measured [`crate::Correction`] does,
+    /// through the particle arrangement the kernel's density and pressure sums settle to.
+    #[serde(serialize_with = "crate::scene::kernel_name")]
+    pub kernel: KernelKind,
 }
 
 impl CalibrationInput {
@@ -124,6 +130,7 @@ impl CalibrationInput {
             h_over_dx: DEFAULT_H_OVER_DX,
             dim: Dim::Two,
             convention: Convention::default(),
+            kernel: KernelKind::Quintic,
         }
     }
 
@@ -496,6 +503,7 @@ mod tests {
                             h_over_dx: 4.0,
                             dim,
                             convention: Convention { kappa, prefactor },
+                            kernel: KernelKind::Quintic,
                         };
                         let c = analytical(&input).unwrap();
                         let p = properties(

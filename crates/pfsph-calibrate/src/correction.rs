@@ -13,6 +13,7 @@
 
 use crate::analytical_map::{CalibrationInput, Dim, Prefactor};
 use crate::error::CalibrateError;
+use pfsph_core::kernel::KernelKind;
 use serde::Serialize;
 
 /// A measured correction, valid at the resolution and convention it was measured at.
@@ -32,6 +33,9 @@ pub struct Correction {
     pub prefactor: Prefactor,
     /// Dimension.
     pub dim: Dim,
+    /// SPH kernel of the runs it was measured with.
+    #[serde(serialize_with = "crate::scene::kernel_name")]
+    pub kernel: KernelKind,
     /// Where the numbers come from (e.g. "measured: static drop R = 8, 10, 12, 14 Δx; …").
     pub source: String,
 }
@@ -42,21 +46,29 @@ impl Correction {
     /// numerics of [`crate::scene::HarnessParams::new`]. Reproduce with
     /// `cargo run --release -p pfsph-calibrate --example calibration_tables -- measure`.
     /// `None` where nothing was measured.
-    pub fn recorded(dim: Dim, h_over_dx: f64) -> Option<Correction> {
+    pub fn recorded(dim: Dim, h_over_dx: f64, kernel: KernelKind) -> Option<Correction> {
         if dim != Dim::Two || (h_over_dx - 4.0).abs() > 1e-9 {
             return None;
         }
+        let (sigma_factor, cos_scale, cos_offset) = match kernel {
+            KernelKind::Quintic => (1.1095, 0.992, -0.0003),
+            KernelKind::WendlandC2 => return None,
+            KernelKind::CubicSpline => return None,
+        };
         Some(Correction {
-            sigma_factor: 1.1095,
-            cos_scale: 0.992,
-            cos_offset: -0.0003,
+            sigma_factor,
+            cos_scale,
+            cos_offset,
             h_over_dx: 4.0,
             kappa: crate::analytical_map::DEFAULT_KAPPA,
             prefactor: Prefactor::LatticeSum,
             dim: Dim::Two,
-            source: "measured (docs/calibration.md): static drops R = 8, 10, 12, 14 Δx, mechanical pressure jump; \
-                     sessile drops θ = 30°–150° at h/Δx = 4"
-                .into(),
+            kernel,
+            source: format!(
+                "measured (docs/calibration.md): {} kernel, static drops R = 8, 10, 12, 14 Δx, mechanical pressure jump; \
+                 sessile drops θ = 30°–150° at h/Δx = 4",
+                kernel.name()
+            ),
         })
     }
 
@@ -104,6 +116,12 @@ impl Correction {
                 expected: "the kappa of the input's convention",
             });
         }
+        if self.kernel != input.kernel {
+            return Err(CalibrateError::CorrectionKernel {
+                measured: self.kernel.name(),
+                input: input.kernel.name(),
+            });
+        }
         if self.prefactor != input.convention.prefactor || self.dim != input.dim {
             return Err(CalibrateError::Correction {
                 name: "prefactor/dim",
@@ -143,6 +161,7 @@ mod tests {
             kappa: 0.5,
             prefactor: Prefactor::LatticeSum,
             dim: Dim::Two,
+            kernel: KernelKind::Quintic,
             source: "test".into(),
         }
     }
@@ -183,5 +202,26 @@ mod tests {
             bad.validate().unwrap_err().to_string(),
             "correction sigma_factor = -1 is not valid: a finite, positive ratio of measured to predicted σ"
         );
+    }
+
+    #[test]
+    fn correction_of_another_kernel_refused() {
+        let input = CalibrationInput {
+            kernel: KernelKind::WendlandC2,
+            ..CalibrationInput::new(0.03, 60.0, 1e-5)
+        };
+        assert_eq!(
+            corrected(&input, &corr()).unwrap_err().to_string(),
+            "the correction was measured with the quintic kernel, the input uses wendland_c2: \
+             a correction holds only for the kernel it was measured with"
+        );
+        // The recorded table is keyed by kernel: each entry names its own.
+        for k in KernelKind::ALL {
+            if let Some(c) = Correction::recorded(Dim::Two, 4.0, k) {
+                assert_eq!(c.kernel, k);
+                assert!(c.source.contains(k.name()), "{}", c.source);
+            }
+        }
+        assert!(Correction::recorded(Dim::Two, 4.0, KernelKind::CubicSpline).is_none());
     }
 }

@@ -66,6 +66,16 @@ pub enum CalibrateError {
         /// What was expected.
         expected: &'static str,
     },
+    /// A correction measured with another kernel than the input's.
+    #[error(
+        "the correction was measured with the {measured} kernel, the input uses {input}: a correction holds only for the kernel it was measured with"
+    )]
+    CorrectionKernel {
+        /// Kernel of the correction.
+        measured: &'static str,
+        /// Kernel of the input.
+        input: &'static str,
+    },
     /// A measurement option is out of range.
     #[error("invalid measurement option `{name}` = {value}: {expected}")]
     Option {

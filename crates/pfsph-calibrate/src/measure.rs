@@ -22,6 +22,7 @@ pub use crate::scene::{BACKGROUND, DROP_OHNESORGE, SESSILE_OHNESORGE};
 pub fn drop_params(input: &CalibrationInput) -> HarnessParams {
     HarnessParams {
         h_over_dx: input.h_over_dx,
+        kernel: input.kernel,
         ohnesorge: DROP_OHNESORGE,
         background: BACKGROUND,
         ..HarnessParams::new(input.sigma, input.dx)
@@ -408,6 +409,7 @@ pub fn build_correction(
         kappa: input.convention.kappa,
         prefactor: input.convention.prefactor,
         dim: input.dim,
+        kernel: input.kernel,
         source: format!(
             "measured: static drops R/dx = {radii:?} (Laplace fit of the {} pressure jump), sessile drops at theta = {:?} deg (midpoint of the angles reached from both sides)",
             match pressure {

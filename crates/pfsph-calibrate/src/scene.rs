@@ -68,7 +68,7 @@ pub struct HarnessParams {
     pub kernel: KernelKind,
 }
 
-fn kernel_name<S: serde::Serializer>(k: &KernelKind, s: S) -> Result<S::Ok, S::Error> {
+pub(crate) fn kernel_name<S: serde::Serializer>(k: &KernelKind, s: S) -> Result<S::Ok, S::Error> {
     s.serialize_str(k.name())
 }
 

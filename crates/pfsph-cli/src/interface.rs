@@ -41,12 +41,14 @@ pub fn pair_table(
     };
     let d = if dim == 3 { Dim::Three } else { Dim::Two };
     let h_over_dx = scene.resolution.h_over_dx;
+    let kernel =
+        pfsph_core::kernel::KernelKind::from_name(&scene.resolution.kernel).unwrap_or_default();
     let kappa = iface
         .kappa
         .unwrap_or(pfsph_calibrate::analytical_map::DEFAULT_KAPPA);
     // The recorded correction was measured at the default κ only.
     let recorded = if kappa == pfsph_calibrate::analytical_map::DEFAULT_KAPPA {
-        Correction::recorded(d, h_over_dx)
+        Correction::recorded(d, h_over_dx, kernel)
     } else {
         None
     };
@@ -57,8 +59,9 @@ pub fn pair_table(
             return Err(invalid(
                 "interface.calibration",
                 format!(
-                    "no measured correction is recorded for {dim}D at h/Δx = {h_over_dx}, κ = {kappa}; use \"lattice\" or \"auto\", \
-                     or measure one with `pfsph calibrate --measure`"
+                    "no measured correction is recorded for {dim}D at h/Δx = {h_over_dx}, κ = {kappa} with the {} kernel; use \"lattice\" or \"auto\", \
+                     or measure one with `pfsph calibrate --measure`",
+                    kernel.name()
                 ),
             ));
         }
@@ -72,6 +75,7 @@ pub fn pair_table(
         h_over_dx,
         dim: d,
         convention: Convention { prefactor, kappa },
+        kernel,
     };
     let cal = match (use_correction, &recorded) {
         (true, Some(c)) => corrected(&input, c),

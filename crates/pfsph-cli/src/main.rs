@@ -65,6 +65,10 @@ enum Command {
         /// Support radius over Δx.
         #[arg(long = "h-over-dx", default_value_t = 4.0)]
         h_over_dx: f64,
+        /// SPH kernel of the runs: quintic, wendland_c2 or cubic_spline (the recorded
+        /// correction and the measurement depend on it).
+        #[arg(long, default_value = "quintic")]
+        kernel: String,
         /// Run static and sessile drops to measure σ and θ (minutes).
         #[arg(long)]
         measure: bool,
@@ -221,12 +225,13 @@ fn real_main() -> Result<ExitCode> {
             theta_deg,
             dx,
             h_over_dx,
+            kernel,
             measure,
             quick,
             json,
         } => {
             let r = pfsph_cli::commands::calibrate::calibrate(
-                sigma, theta_deg, dx, h_over_dx, measure, quick,
+                sigma, theta_deg, dx, h_over_dx, &kernel, measure, quick,
             )?;
             if json {
                 println!("{}", serde_json::to_string_pretty(&r)?);

@@ -9,7 +9,11 @@
 //!   is the estimator σ is checked with;
 //! * the **EOS pressure** alone, which shows the same jump when s_nn = s_ww and both fluids
 //!   have the same number density (the bulk virial is then equal on both sides), checked as
-//!   a cross-estimate.
+//!   a cross-estimate within twice the tolerance: the drop's bulk is compressed by the jump,
+//!   so its pair-wise virial differs from the outer fluid's and the EOS jump omits that
+//!   difference (measured: the EOS slope 3 % above the mechanical one with the quintic
+//!   kernel, 5–7 % with the Wendland C2 kernel at a background of 96 σ/h; docs/calibration.md
+//!   § 11).
 //!
 //! The first half of the run is the relaxation; the jumps, radii and interface widths are
 //! averaged over the samples of the second half (the spurious currents make single
@@ -348,10 +352,10 @@ impl<const D: usize> Check<D> for LaplaceCheck {
                                 0.1,
                             ));
                             out.push(ValidationEntry::new(
-                                "laplace: σ = slope of the EOS-pressure jump against 1/R (N/m, cross-estimate)",
+                                "laplace: σ = slope of the EOS-pressure jump against 1/R (N/m, cross-estimate without the pair-wise virial, within twice the tolerance)",
                                 fe.slope,
                                 self.sigma,
-                                tol,
+                                2.0 * tol,
                             ));
                             out.push(ValidationEntry::new(
                                 "laplace: R² of the EOS ΔP–1/R fit (≥ 0.99)",

@@ -8,6 +8,7 @@ use pfsph_calibrate::{
     Calibration, CalibrationInput, Convention, Correction, Dim, MapKind, MeasureOptions,
     Measurement, analytical, corrected, measure,
 };
+use pfsph_core::kernel::KernelKind;
 use serde::Serialize;
 
 /// What `pfsph calibrate` prints.
@@ -50,10 +51,18 @@ pub fn calibrate(
     theta_deg: f64,
     dx: f64,
     h_over_dx: f64,
+    kernel: &str,
     measure_it: bool,
     quick: bool,
 ) -> Result<CalibrateReport> {
+    let kernel = KernelKind::from_name(kernel).ok_or_else(|| {
+        anyhow::anyhow!(
+            "--kernel {kernel:?} is not a kernel: use one of {}",
+            KernelKind::ALL.map(|k| k.name()).join(", ")
+        )
+    })?;
     let input = CalibrationInput {
+        kernel,
         sigma,
         theta_deg,
         dx,
@@ -70,7 +79,7 @@ pub fn calibrate(
         let m = measure(&input, &opts)?;
         (m.analytical.clone(), m.corrected.clone(), Some(m))
     } else {
-        let cal = match Correction::recorded(Dim::Two, h_over_dx) {
+        let cal = match Correction::recorded(Dim::Two, h_over_dx, kernel) {
             Some(c) => corrected(&input, &c)?,
             None => analytical(&input)?,
         };
