@@ -1,8 +1,8 @@
 //! The measurement tables of docs/calibration.md.
 //!
 //! `cargo run --release -p pfsph-calibrate --example calibration_tables -- SECTION`, with
-//! SECTION one of `lattice`, `laplace H K` (H = h/Δx, K = κ), `kappa K`, `kappa_scan`, `measure [KERNEL]`,
-//! `background`, `numerics_scan`, `measure`, `viscosity`, `spurious K`, `pinning`. Every
+//! SECTION one of `lattice`, `laplace H K` (H = h/Δx, K = κ), `kappa K`, `kappa_scan`,
+//! `background`, `numerics_scan`, `measure [KERNEL]`, `viscosity`, `spurious K`, `pinning`. Every
 //! number is computed here from the solver; nothing is stored. docs/calibration.md records
 //! the output.
 
@@ -112,11 +112,10 @@ fn main() {
             // another σ, Δx and an angle outside the table. `measure wendland_c2` measures
             // with that kernel instead of the quintic.
             let inp = CalibrationInput {
-                kernel: match std::env::args().nth(2).as_deref() {
-                    Some("wendland_c2") => KernelKind::WendlandC2,
-                    Some("cubic_spline") => KernelKind::CubicSpline,
-                    _ => KernelKind::Quintic,
-                },
+                kernel: std::env::args()
+                    .nth(2)
+                    .and_then(|k| KernelKind::from_name(&k))
+                    .unwrap_or_default(),
                 ..input(4.0, 0.5)
             };
             let m = measure(&inp, &MeasureOptions::standard()).unwrap();

@@ -52,8 +52,7 @@ impl Correction {
         }
         let (sigma_factor, cos_scale, cos_offset) = match kernel {
             KernelKind::Quintic => (1.1095, 0.992, -0.0003),
-            KernelKind::WendlandC2 => return None,
-            KernelKind::CubicSpline => return None,
+            KernelKind::WendlandC2 | KernelKind::CubicSpline => return None,
         };
         Some(Correction {
             sigma_factor,
