@@ -1,4 +1,4 @@
-//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>] [--plan]`:
+//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--plan]`:
 //! the drainage phase diagram.
 //!
 //! Every point of a (log M, log Ca) grid is a drainage run of `configs/drainage.toml` (quick
@@ -145,7 +145,7 @@ pub fn run(args: &[String]) -> Result<()> {
             && !["--quick", "--full", "--out", "--jobs", "--only", "--plan"].contains(&a.as_str())
         {
             bail!(
-                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>, --plan"
+                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --plan"
             );
         }
     }
@@ -160,7 +160,11 @@ pub fn run(args: &[String]) -> Result<()> {
     for &lm in &tier.log_m {
         for &lc in &tier.log_ca {
             let name = format!("logM{lm:+.1}_logCa{lc:+.1}");
-            if only.as_ref().is_some_and(|o| !name.contains(o.as_str())) {
+            // `--only a,b`: the points whose name contains any of the comma-separated parts.
+            if only
+                .as_ref()
+                .is_some_and(|o| !o.split(',').any(|part| name.contains(part)))
+            {
                 continue;
             }
             let (scene, cost) = point_scene(&template, lm, lc, tier.reynolds, tier.ohnesorge_min)?;

@@ -48,8 +48,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         BaselineModel::Compact,
     ];
     let mut total: BTreeMap<(usize, usize), usize> = BTreeMap::new();
-    // Feature ranges per model: [min, max] of S, w, f, c, T, D.
-    let mut ranges = vec![[[f64::INFINITY, f64::NEG_INFINITY]; 6]; 3];
+    // Feature ranges per model: [min, max] of S, S_zone, w, f, c, T, D.
+    let mut ranges = vec![[[f64::INFINITY, f64::NEG_INFINITY]; 7]; 3];
     println!(
         "| geometry (rows × cols, spacing, grain) | cells | model | viscous | capillary | stable | crossover | s/pattern |"
     );
@@ -68,6 +68,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let f = &r.classification.features;
                 let vals = [
                     Some(f.swept_saturation),
+                    Some(f.invaded_zone_saturation),
                     Some(f.relative_front_width),
                     f.defending_contact_fraction,
                     f.wall_contact_ratio,
@@ -113,9 +114,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     println!("\nFeature ranges (min–max over all patterns):\n");
     println!(
-        "| model | swept S | w/leading | defending contact | wall contact | trapped | D (box) |"
+        "| model | swept S | invaded zone S | w/leading | defending contact | wall contact | trapped | D (box) |"
     );
-    println!("|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|");
     for (mi, model) in models.iter().enumerate() {
         let cells: Vec<String> = ranges[mi]
             .iter()

@@ -10,7 +10,8 @@
 //! | feature | viscous fingering (DLA) | capillary fingering (IPT) | stable (compact) |
 //! |---|---|---|---|
 //! | swept saturation `S` | 0.19–0.42 | 0.18–0.63 | 0.96–0.99 |
-//! | front width / leading position `w` | 0.25–0.43 | 0.02–0.41 | 0.00–0.05 |
+//! | invaded-zone saturation `Z` | 0.23–0.67 | 0.22–0.97 | 0.97–0.99 |
+//! | front width / leading position `w` | 0.25–0.43 | 0.01–0.41 | 0.00–0.05 |
 //! | defending-contact fraction `f` | 0.55–0.72 | 0.34–0.58 | 0.04–0.11 |
 //! | wall-contact ratio `c` | 0.49–0.77 | 0.74–0.95 | 0.95–1.02 |
 //! | trapped fraction `T` | 0.01–0.30 | 0.02–0.55 | 0.00–0.01 |
@@ -20,10 +21,21 @@
 //! 4–8 rows × 8–16 columns, spacing 20–40 cells, throats 3–10 cells: the `confusion`
 //! example, recorded in `docs/analysis.md`).
 //!
+//! `Z` counts the defending fluid the invader has trapped as part of the invaded zone, and
+//! `w` is measured on that zone (see [`crate::observables::front`]).
+//!
 //! **Rule.**
-//! 1. *Stable* if `S ≥ stable_saturation` (0.80) and `w ≤ stable_width` (0.10): a compact,
-//!    flat front. Compact growth gives `S ≥ 0.95`, `w ≤ 0.05`; no fingering baseline
-//!    exceeds `S = 0.63`.
+//! 1. *Stable* if `w ≤ stable_width` (0.15) and either `S ≥ stable_saturation` (0.80), or
+//!    `S ≥ crossover_saturation` (0.65) and `Z ≥ stable_zone_saturation` (0.82): a flat
+//!    front that leaves behind it no defending fluid that could still move. Compact growth
+//!    gives `S ≥ 0.96`, `Z ≥ 0.97`, `w ≤ 0.05`; no fingering baseline exceeds `S = 0.63`
+//!    or, for DLA, `Z = 0.67`, nor falls below `w = 0.25`; 0.15 and 0.82 sit midway
+//!    between DLA and compact growth (IPT spans both gaps and is kept out by `S`).
+//!    The second branch is the stable front of a 2D model: on a lattice of grains a flat
+//!    front fills the pore bodies of a row together and encloses the wetting fluid of the
+//!    throats between them, which has no film or corner to drain through (measured in the
+//!    quick phase-diagram sweep at M = 10: `S` 0.72–0.78 with every channel invaded,
+//!    `Z` 0.93–0.96; docs/validation.md).
 //! 2. Otherwise *crossover* if `S ≥ crossover_saturation` (0.65): too compact for fingering,
 //!    too rough or incomplete for a stable front.
 //! 3. Otherwise a fingering score `F = Σ_k weight_k · vote_k`, each vote the feature mapped
@@ -82,6 +94,11 @@ pub struct RegimeFeatures {
     pub breakthrough: bool,
     /// Invading saturation of the swept zone.
     pub swept_saturation: f64,
+    /// Invaded-zone saturation of the swept zone: invading cells plus the defending cells
+    /// the invader has trapped, over the pore cells (1 − the fraction of the swept zone
+    /// still holding defending fluid that can reach the outlet).
+    #[serde(default)]
+    pub invaded_zone_saturation: f64,
     /// Front width / leading position.
     pub relative_front_width: f64,
     /// Trapped defending area / pore area.
@@ -138,6 +155,9 @@ pub struct ClassifierThresholds {
     pub stable_saturation: f64,
     /// Largest relative front width of a stable displacement.
     pub stable_width: f64,
+    /// Smallest invaded-zone saturation of a stable displacement whose invader alone is
+    /// below `stable_saturation` (with `S ≥ crossover_saturation`).
+    pub stable_zone_saturation: f64,
     /// Swept saturation above which a non-stable pattern is a crossover.
     pub crossover_saturation: f64,
     /// Vote of the defending-contact fraction.
@@ -165,7 +185,8 @@ impl Default for ClassifierThresholds {
         };
         Self {
             stable_saturation: 0.80,
-            stable_width: 0.10,
+            stable_width: 0.15,
+            stable_zone_saturation: 0.82,
             crossover_saturation: 0.65,
             defending_contact: ramp(0.50, 0.60, 3.0),
             wall_contact: ramp(0.80, 0.70, 3.0),
@@ -184,6 +205,10 @@ impl ClassifierThresholds {
         for (name, v) in [
             ("classifier.stable_saturation", self.stable_saturation),
             ("classifier.stable_width", self.stable_width),
+            (
+                "classifier.stable_zone_saturation",
+                self.stable_zone_saturation,
+            ),
             ("classifier.crossover_saturation", self.crossover_saturation),
             ("classifier.margin", self.margin),
         ] {
@@ -247,14 +272,27 @@ pub fn classify(features: &RegimeFeatures, t: &ClassifierThresholds) -> Classifi
     if s <= 0.0 {
         return done(Regime::Crossover, "nothing is invaded".into());
     }
-    if s >= t.stable_saturation && w <= t.stable_width {
-        return done(
-            Regime::Stable,
-            format!(
-                "swept saturation {s:.3} ≥ {} and relative front width {w:.3} ≤ {}",
-                t.stable_saturation, t.stable_width
-            ),
-        );
+    let z = features.invaded_zone_saturation;
+    if w <= t.stable_width {
+        if s >= t.stable_saturation {
+            return done(
+                Regime::Stable,
+                format!(
+                    "swept saturation {s:.3} ≥ {} and relative front width {w:.3} ≤ {}",
+                    t.stable_saturation, t.stable_width
+                ),
+            );
+        }
+        if s >= t.crossover_saturation && z >= t.stable_zone_saturation {
+            return done(
+                Regime::Stable,
+                format!(
+                    "swept saturation {s:.3} ≥ {}, invaded-zone saturation {z:.3} ≥ {} \
+                     (the rest trapped) and relative front width {w:.3} ≤ {}",
+                    t.crossover_saturation, t.stable_zone_saturation, t.stable_width
+                ),
+            );
+        }
     }
     if s >= t.crossover_saturation {
         return done(
@@ -330,6 +368,7 @@ mod tests {
         RegimeFeatures {
             breakthrough: true,
             swept_saturation: s,
+            invaded_zone_saturation: (s + t).min(1.0),
             relative_front_width: w,
             trapped_fraction: t,
             defending_contact_fraction: Some(dc),
@@ -352,6 +391,25 @@ mod tests {
         );
         assert_eq!(
             classify(&f(0.7, 0.05, 0.0, 0.07, 1.0, 2.0), &t).regime,
+            Regime::Crossover
+        );
+        // A flat 2D front with the throats between the grains of each row trapped:
+        // S = 0.75, Z = 0.95 → stable by the second branch; the same Z reached by an
+        // invader below the crossover saturation (heavy trapping, as in IPT) is not.
+        let pockets = classify(&f(0.75, 0.12, 0.2, 0.35, 0.8, 1.9), &t);
+        assert_eq!(pockets.regime, Regime::Stable);
+        assert!(
+            pockets.rule.contains("invaded-zone saturation 0.950"),
+            "{}",
+            pockets.rule
+        );
+        assert_ne!(
+            classify(&f(0.6, 0.05, 0.35, 0.45, 0.85, 1.8), &t).regime,
+            Regime::Stable
+        );
+        // The same pattern with a rough front is a crossover.
+        assert_eq!(
+            classify(&f(0.75, 0.2, 0.2, 0.35, 0.8, 1.9), &t).regime,
             Regime::Crossover
         );
         let vf = classify(&f(0.25, 0.36, 0.05, 0.63, 0.65, 1.55), &t);

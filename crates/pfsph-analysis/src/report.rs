@@ -23,7 +23,7 @@ use crate::grid::{Cell, FlowDirection, Frame, LabelledGrid};
 use crate::morphology::characteristic_pore_size;
 use crate::observables::{
     FingerStats, FrontStats, InterfaceStats, SaturationProfile, breakthrough_frame, fingers_frame,
-    front_frame, inlet_connected_frame, interface, profile_frame,
+    front_frame, inlet_connected_frame, interface, invaded_zone_frame, profile_frame,
 };
 
 /// Which estimator fills `fractal_dimension` (both are always reported when computable).
@@ -179,25 +179,32 @@ pub fn analyze(grid: &LabelledGrid, options: &AnalysisOptions) -> Result<Analysi
     let tip = (0..f.na)
         .rev()
         .find(|&a| (0..f.nt).any(|t| connected[f.idx(a, t)]));
-    let swept_saturation = match tip {
+    let zone = invaded_zone_frame(&f, &connected)?;
+    let (swept_saturation, invaded_zone_saturation) = match tip {
         Some(tip) => {
-            let (mut inv, mut pore) = (0usize, 0usize);
+            let (mut inv, mut in_zone, mut pore) = (0usize, 0usize, 0usize);
             for t in 0..f.nt {
-                for &c in &f.cells[t * f.na + inlet..=t * f.na + tip] {
+                let row = t * f.na;
+                for a in inlet..=tip {
+                    let c = f.cells[row + a];
                     if c.is_pore() {
                         pore += 1;
                         if c == Cell::Invading {
                             inv += 1;
                         }
+                        if c == Cell::Invading || zone[row + a] {
+                            in_zone += 1;
+                        }
                     }
                 }
             }
-            inv as f64 / pore.max(1) as f64
+            let pore = pore.max(1) as f64;
+            (inv as f64 / pore, in_zone as f64 / pore)
         }
-        None => 0.0,
+        None => (0.0, 0.0),
     };
     let trapping = trapping_in_frame(&f)?;
-    let front = front_frame(&f, &connected)?;
+    let front = front_frame(&f, &zone)?;
     let finger_stats = fingers_frame(&f, &connected, options.finger_section)?;
     let interface = interface(grid);
     let occupied: Vec<bool> = f.cells.iter().map(|&c| c == Cell::Invading).collect();
@@ -221,6 +228,7 @@ pub fn analyze(grid: &LabelledGrid, options: &AnalysisOptions) -> Result<Analysi
     let features = RegimeFeatures {
         breakthrough,
         swept_saturation,
+        invaded_zone_saturation,
         relative_front_width: front.width_over_leading,
         trapped_fraction: trapping.trapped_fraction,
         defending_contact_fraction: interface.defending_contact_fraction,

@@ -67,3 +67,54 @@ fn confusion_matrix_on_thirty_baselines_per_class() {
     assert_eq!(matrix[0][1], 0, "DLA called capillary fingering");
     assert_eq!(matrix[1][0], 0, "IPT called viscous fingering");
 }
+
+/// The stable front of a 2D model: every pore body and channel invaded, the wetting fluid
+/// left only in the throats between the grains of each row (the lines through the grain
+/// centres cross the pore space only there). Classified stable, with the front measured
+/// on the invaded zone; the invader alone fills less than the first branch's 0.80.
+#[test]
+fn a_flat_front_with_throat_pockets_is_stable() {
+    use pfsph_analysis::{Cell, FlowDirection, LabelledGrid};
+    let (rows, cols, spacing, diameter) = (4, 8, 24.0, 20.0);
+    let mask = GrainLattice::regular(rows, cols, spacing, diameter)
+        .mask()
+        .unwrap();
+    let (nx, ny) = (mask.nx(), mask.ny());
+    let mut cells = vec![Cell::Invading; nx * ny];
+    for j in 0..ny {
+        let y = j as f64 + 0.5;
+        // Distance to the nearest row of grain centres, (r + ½)·spacing.
+        let r = ((y / spacing - 0.5).round()).clamp(0.0, rows as f64 - 1.0);
+        let in_throat_band = (y - (r + 0.5) * spacing).abs() < 0.35 * diameter;
+        for i in 0..nx {
+            let k = j * nx + i;
+            cells[k] = if mask.solid()[k] {
+                Cell::Solid
+            } else if in_throat_band {
+                Cell::Defending
+            } else {
+                Cell::Invading
+            };
+        }
+    }
+    let g = LabelledGrid::from_cells(nx, ny, cells, [0.0, 0.0], 1.0, FlowDirection::PlusX).unwrap();
+    let r = analyze(&g, &AnalysisOptions::default()).unwrap();
+    let f = &r.classification.features;
+    println!(
+        "S = {:.3}, Z = {:.3}, w = {:.3}, trapped clusters {}",
+        f.swept_saturation,
+        f.invaded_zone_saturation,
+        f.relative_front_width,
+        r.trapping.trapped_clusters
+    );
+    assert!(r.breakthrough);
+    assert!(f.swept_saturation < 0.80, "{f:?}");
+    assert!(f.invaded_zone_saturation > 0.9, "{f:?}");
+    assert!(f.relative_front_width < 0.15, "{f:?}");
+    assert_eq!(r.regime, Regime::Stable, "{}", r.classification.rule);
+    assert!(
+        r.trapping.trapped_clusters >= rows * (cols - 1),
+        "{:?}",
+        r.trapping
+    );
+}

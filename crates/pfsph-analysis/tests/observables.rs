@@ -59,6 +59,29 @@ fn front_position_width_roughness() {
 }
 
 #[test]
+fn trapped_throat_pockets_lie_behind_the_front() {
+    // Two channels invaded to the outlet; the row of grains between them holds pore cells
+    // only in two throats, whose defending fluid is enclosed (8-connected, no path to the
+    // outlet line): the front is flat across that row too.
+    let g = grid(&["IIIIII", "#.##.#", "IIIIII"], 1.0, FlowDirection::PlusX);
+    let f = front(&g).unwrap();
+    // Heights 6, 5, 6 (the grain row's furthest invaded-zone cell is its second throat).
+    assert_eq!(f.lines, 3);
+    assert!((f.mean_position - 17.0 / 3.0).abs() < 1e-12);
+    assert!((f.width - (2.0f64 / 9.0).sqrt()).abs() < 1e-12);
+    assert!((f.trailing_position - 5.0).abs() < 1e-12);
+    // The same pattern measured on the invader alone would read h = 0 on the grain row
+    // (w / max h = 0.47); with the pockets behind the front it is 0.079.
+    assert!(f.width_over_leading < 0.08, "{f:?}");
+    // A throat whose fluid still reaches the outlet is ahead of the front: here the second
+    // throat opens onto the outlet line, so only the first one is behind it (h = 2).
+    let g = grid(&["IIIIII", "#.##..", "IIIII."], 1.0, FlowDirection::PlusX);
+    let f = front(&g).unwrap();
+    assert!((f.trailing_position - 2.0).abs() < 1e-12, "{f:?}");
+    assert!((f.leading_position - 6.0).abs() < 1e-12, "{f:?}");
+}
+
+#[test]
 fn fingers_skip_grains_and_count_defending_gaps() {
     let g = grid(&PATTERN, 0.5, FlowDirection::PlusX);
     let s = finger_count(&g, None).unwrap();

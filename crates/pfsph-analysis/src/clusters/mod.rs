@@ -5,9 +5,9 @@ mod trapping;
 mod union_find;
 
 pub use labelling::{ComponentLabels, Connectivity, label_components};
-pub(crate) use trapping::trapping_in_frame;
 pub use trapping::{
     DEFENDING_CONNECTIVITY, INVADING_CONNECTIVITY, SizeBin, TrappingStats, defending_clusters,
     log2_histogram,
 };
+pub(crate) use trapping::{trapped_mask_frame, trapping_in_frame};
 pub use union_find::UnionFind;

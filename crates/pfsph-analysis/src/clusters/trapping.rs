@@ -18,7 +18,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::labelling::{Connectivity, label_components};
+use super::labelling::{ComponentLabels, Connectivity, label_components};
 use crate::error::{Result, insufficient};
 use crate::grid::{Cell, Frame, LabelledGrid};
 
@@ -78,7 +78,9 @@ pub fn defending_clusters(grid: &LabelledGrid) -> Result<TrappingStats> {
     trapping_in_frame(&Frame::new(grid))
 }
 
-pub(crate) fn trapping_in_frame(f: &Frame) -> Result<TrappingStats> {
+/// The defending clusters of a frame: the labels and, per cluster, whether it reaches the
+/// outlet line.
+fn defending_labels(f: &Frame) -> Result<(Vec<bool>, ComponentLabels, Vec<bool>)> {
     let (_, outlet) = f
         .inlet_outlet()
         .ok_or_else(|| insufficient("trapping", "the grid has no pore cell"))?;
@@ -91,6 +93,21 @@ pub(crate) fn trapping_in_frame(f: &Frame) -> Result<TrappingStats> {
             connected[l as usize - 1] = true;
         }
     }
+    Ok((mask, labels, connected))
+}
+
+/// Per cell of the frame: whether it holds trapped defending fluid.
+pub(crate) fn trapped_mask_frame(f: &Frame) -> Result<Vec<bool>> {
+    let (_, labels, connected) = defending_labels(f)?;
+    Ok(labels
+        .labels
+        .iter()
+        .map(|&l| l > 0 && !connected[l as usize - 1])
+        .collect())
+}
+
+pub(crate) fn trapping_in_frame(f: &Frame) -> Result<TrappingStats> {
+    let (mask, labels, connected) = defending_labels(f)?;
     let mut trapped_sizes: Vec<usize> = labels
         .sizes
         .iter()

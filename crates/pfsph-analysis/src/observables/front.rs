@@ -1,8 +1,22 @@
 //! Position, width and roughness of the invading front.
 //!
-//! On every line along the flow that holds a pore cell (one line per transverse position
-//! `t`), the front height `h(t)` is the distance from the inlet edge to the downstream edge
-//! of the furthest inlet-connected invading cell on that line (0 where the line holds none).
+//! The front is the boundary between the **invaded zone** and the defending fluid still
+//! connected to the outlet. The invaded zone is the inlet-connected invader together with
+//! the defending clusters it has trapped (their fluid can no longer move, see
+//! [`crate::clusters`]): the hull of the invasion, as the front of invasion percolation
+//! with trapping is defined (Wilkinson & Willemsen 1983). On every line along the flow that
+//! holds a pore cell (one line per transverse position `t`), the front height `h(t)` is the
+//! distance from the inlet edge to the downstream edge of the furthest cell of the invaded
+//! zone on that line (0 where the line holds none).
+//!
+//! Why the trapped clusters count: in a lattice of grains some lines along the flow cross
+//! the pore space only in the throats between grains of one row. A flat front that fills
+//! every pore body leaves the wetting fluid of those throats trapped (in a 2D model it has
+//! no film or corner to drain through), and with the invader alone these lines read
+//! `h = 0`. Measured on the 12 patterns of the quick phase-diagram sweep, every one of them
+//! with all three channels invaded to the outlet: `w / max h` = 0.42–0.48 from the invader
+//! alone, 0.10–0.26 on the invaded zone (docs/validation.md).
+//!
 //! Then (Lenormand, Touboul & Zarcone 1988; the interface-width definition of
 //! Barabási & Stanley 1995, *Fractal Concepts in Surface Growth*, ch. 2):
 //!
@@ -18,6 +32,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::breakthrough::inlet_connected_frame;
+use crate::clusters::trapped_mask_frame;
 use crate::error::{Result, insufficient};
 use crate::grid::{Frame, LabelledGrid};
 
@@ -48,12 +63,22 @@ pub struct FrontStats {
     pub width_over_leading: f64,
 }
 
-/// Front statistics of the inlet-connected invader (see the module documentation).
+/// Front statistics of the invaded zone (see the module documentation).
 /// Errors: no pore cell.
 pub fn front(grid: &LabelledGrid) -> Result<FrontStats> {
     let f = Frame::new(grid);
-    let c = inlet_connected_frame(&f);
+    let c = invaded_zone_frame(&f, &inlet_connected_frame(&f))?;
     front_frame(&f, &c)
+}
+
+/// The invaded zone: inlet-connected invader (`connected`) or trapped defending fluid.
+pub(crate) fn invaded_zone_frame(f: &Frame, connected: &[bool]) -> Result<Vec<bool>> {
+    let trapped = trapped_mask_frame(f)?;
+    Ok(connected
+        .iter()
+        .zip(&trapped)
+        .map(|(&c, &t)| c || t)
+        .collect())
 }
 
 /// Front heights h(t) in cells from the inlet edge, `None` for lines without pore cells.
