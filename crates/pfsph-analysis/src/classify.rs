@@ -381,36 +381,28 @@ mod tests {
     #[test]
     fn each_step_of_the_rule() {
         let t = ClassifierThresholds::default();
-        assert_eq!(
-            classify(&f(0.97, 0.03, 0.0, 0.07, 1.0, 2.0), &t).regime,
-            Regime::Stable
-        );
-        assert_eq!(
-            classify(&f(0.9, 0.2, 0.0, 0.07, 1.0, 2.0), &t).regime,
-            Regime::Crossover
-        );
-        assert_eq!(
-            classify(&f(0.7, 0.05, 0.0, 0.07, 1.0, 2.0), &t).regime,
-            Regime::Crossover
-        );
-        // A flat 2D front with the throats between the grains of each row trapped:
-        // S = 0.75, Z = 0.95 → stable by the second branch; the same Z reached by an
-        // invader below the crossover saturation (heavy trapping, as in IPT) is not.
+        // (S, w, T, f, c, D) → regime. Rows 4–6: a flat 2D front with the throats between
+        // the grains of each row trapped (S = 0.75, Z = S + T = 0.95) is stable by the
+        // second branch; the same Z reached by an invader below the crossover saturation
+        // (heavy trapping, as in IPT) is not, nor is the same pattern with a rough front.
+        for (x, want) in [
+            (f(0.97, 0.03, 0.0, 0.07, 1.0, 2.0), Regime::Stable),
+            (f(0.9, 0.2, 0.0, 0.07, 1.0, 2.0), Regime::Crossover),
+            (f(0.7, 0.05, 0.0, 0.07, 1.0, 2.0), Regime::Crossover),
+            (f(0.75, 0.12, 0.2, 0.35, 0.8, 1.9), Regime::Stable),
+            (
+                f(0.6, 0.05, 0.35, 0.45, 0.85, 1.8),
+                Regime::CapillaryFingering,
+            ),
+            (f(0.75, 0.2, 0.2, 0.35, 0.8, 1.9), Regime::Crossover),
+        ] {
+            assert_eq!(classify(&x, &t).regime, want, "{x:?}");
+        }
         let pockets = classify(&f(0.75, 0.12, 0.2, 0.35, 0.8, 1.9), &t);
-        assert_eq!(pockets.regime, Regime::Stable);
         assert!(
             pockets.rule.contains("invaded-zone saturation 0.950"),
             "{}",
             pockets.rule
-        );
-        assert_ne!(
-            classify(&f(0.6, 0.05, 0.35, 0.45, 0.85, 1.8), &t).regime,
-            Regime::Stable
-        );
-        // The same pattern with a rough front is a crossover.
-        assert_eq!(
-            classify(&f(0.75, 0.2, 0.2, 0.35, 0.8, 1.9), &t).regime,
-            Regime::Crossover
         );
         let vf = classify(&f(0.25, 0.36, 0.05, 0.63, 0.65, 1.55), &t);
         assert_eq!(vf.regime, Regime::ViscousFingering);

@@ -15,7 +15,7 @@
 //!
 //! | kind | keys (defaults) |
 //! |---|---|
-//! | `zhang2011` | `rows` (5), `cols` (10), `scale` (1), `throat` (none), `manifold` (one spacing) |
+//! | `zhang2011` | `rows` (5), `cols` (10), `scale` (1), `throat` (none), `manifold` (one spacing), `post_jitter` (0: homogeneous; relative spread of the post diameters), `seed` (0) |
 //! | `square`, `staggered`, `hexagonal` | `diameter`, `throat`, `rows`, `cols`, `inlet_manifold` / `outlet_manifold` (one spacing `diameter + throat`), `side_walls` (`"half_posts"` or `"gap"`, default `"half_posts"`) |
 //! | `random` | `length`, `width`, `diameter` (a table with `distribution = "fixed"` and `diameter`, `"uniform"` with `min`, `max`, or `"lognormal"` with `median`, `sigma`, `min`, `max`), `min_throat`, `porosity`, `seed`, `inlet_manifold` (0), `outlet_manifold` (0), `attempts_per_grain` (10000) |
 //! | `image` | `path` (relative to the scene's folder), `pixel_size`, `solid` (`"black"` or `"white"`, default `"black"`), `inlet_manifold` (0), `outlet_manifold` (0) |
@@ -71,6 +71,12 @@ pub struct Zhang2011Spec {
     /// Manifold length (m), default one centre spacing.
     #[serde(default)]
     pub manifold: Option<f64>,
+    /// Relative spread of the post diameters (default 0: homogeneous).
+    #[serde(default)]
+    pub post_jitter: f64,
+    /// Seed of the disorder (default 0).
+    #[serde(default)]
+    pub seed: u64,
 }
 
 fn default_rows() -> usize {
@@ -290,6 +296,8 @@ impl MediumSpec {
                 scale: z.scale,
                 throat: z.throat,
                 manifold: z.manifold,
+                post_jitter: z.post_jitter,
+                seed: z.seed,
             }
             .build(),
             MediumSpec::Square(l) => l.lattice(LatticeKind::Square).build(),

@@ -105,3 +105,67 @@ fn sampled_porosity_within_one_percent_at_default_resolution() {
         pores.mean
     );
 }
+
+#[test]
+fn disordered_posts_are_seeded_bounded_and_keep_the_throats_open() {
+    // The scaled quick-tier subdomain: 60 µm posts, 20 µm throats, 2 × 4 posts.
+    let base = Zhang2011 {
+        rows: 2,
+        cols: 4,
+        scale: 0.2,
+        throat: Some(20e-6),
+        manifold: Some(40e-6),
+        ..Zhang2011::default()
+    };
+    let z = Zhang2011 {
+        post_jitter: 0.12,
+        seed: 1,
+        ..base
+    };
+    let d = z.post_diameters().unwrap();
+    // 4 columns × (2 whole + 2 half) posts.
+    assert_eq!(d.len(), 16);
+    let d0 = 60e-6;
+    for &x in &d {
+        assert!((x / d0 - 1.0).abs() <= 0.12, "{x}");
+    }
+    // Not all equal, seeded (same seed, same posts), another seed other posts.
+    assert!(d.iter().any(|&x| (x - d[0]).abs() > 1e-7));
+    assert_eq!(d, z.post_diameters().unwrap());
+    assert_ne!(d, Zhang2011 { seed: 2, ..z }.post_diameters().unwrap());
+    // No disorder: the regular array, bit for bit.
+    assert!(
+        base.post_diameters()
+            .unwrap()
+            .iter()
+            .all(|&x| x == base.diameter())
+    );
+    assert_eq!(
+        format!("{:?}", base.build().unwrap().solids()),
+        format!(
+            "{:?}",
+            Zhang2011 {
+                post_jitter: 0.0,
+                seed: 7,
+                ..base
+            }
+            .build()
+            .unwrap()
+            .solids()
+        )
+    );
+    // The narrowest throat stays at or above t − jitter·d, and so above t/2; the regular
+    // array has every throat at t.
+    let m = z.build().unwrap();
+    assert!(
+        m.notes()
+            .iter()
+            .any(|n| n.contains("disordered: post diameters × (1 ± 0.12)"))
+    );
+    let lo = circle_throats(&m)
+        .unwrap()
+        .iter()
+        .fold(f64::INFINITY, |a, th| a.min(th.width));
+    assert!(lo >= 20e-6 - 0.12 * d0 - 1e-12 && lo > 10e-6, "{lo}");
+    assert!(lo < 20e-6 - 1e-6, "{lo}");
+}

@@ -188,11 +188,19 @@ impl Lattice {
 
     /// Builds the medium.
     pub fn build(&self) -> Result<Medium> {
-        let centres = self.centres()?;
         let r = 0.5 * self.diameter;
+        self.build_with_radii(|_| r)
+    }
+
+    /// Builds the medium with post `k` (in the order of [`Lattice::centres`]) of radius
+    /// `radius(k)` instead of `diameter / 2`; the spacing, width and manifolds stay those of
+    /// the regular lattice. The caller keeps the posts apart.
+    pub fn build_with_radii(&self, radius: impl Fn(usize) -> f64) -> Result<Medium> {
+        let centres = self.centres()?;
         let solids = centres
             .iter()
-            .map(|&c| Circle::new(c, r).map(Solid::Circle))
+            .enumerate()
+            .map(|(k, &c)| Circle::new(c, radius(k)).map(Solid::Circle))
             .collect::<Result<Vec<_>>>()?;
         let length = self.inlet_manifold + self.porous_length() + self.outlet_manifold;
         let domain = Aabb::new(0.0, length, 0.0, self.width());

@@ -17,10 +17,26 @@
 //! porosity; `manifold` (m) replaces the default manifold length. The default resolution is
 //! `dx = throat / 8` (5 µm unscaled: 68 lattice spacings per post spacing).
 //!
+//! **Disorder** (`post_jitter`, default 0): each post's diameter is multiplied by
+//! `1 + post_jitter · u`, `u` uniform in [−1, 1) from one `Pcg64` stream seeded with `seed`,
+//! post by post in the order of [`Lattice::centres`]; the centres stay on the lattice, so
+//! the throats vary between `t − post_jitter·d` and `t + post_jitter·d`. The published
+//! micromodel is homogeneous; a perfectly regular lattice fed uniformly from a manifold is
+//! a degenerate case for drainage (every throat across the flow has the same entry
+//! pressure, nothing selects one channel over another), whereas the etched micromodels of
+//! Lenormand, Touboul & Zarcone (1988) had throats of random widths and real etching leaves
+//! small variations. `post_jitter · d` must stay below `t / 2`, so that no throat closes to
+//! less than half its regular width.
+//!
 //! What differs from the published micromodel is returned as notes on the medium (and so
-//! in reports): the subdomain size, the half posts, the manifolds' shape, any scaling, and
-//! that the model is 2D (the etch depth and the 3D flow in the gaps are not represented).
+//! in reports): the subdomain size, the half posts, the manifolds' shape, any scaling, any
+//! disorder, and that the model is 2D (the etch depth and the 3D flow in the gaps are not
+//! represented).
 
+use rand::SeedableRng;
+use rand_pcg::Pcg64;
+
+use super::size_distribution::uniform;
 use super::{Lattice, LatticeKind, SideWalls};
 use crate::error::{invalid, positive};
 
@@ -44,6 +60,11 @@ pub struct Zhang2011 {
     pub throat: Option<f64>,
     /// Manifold length override (m), both ends; default one centre spacing.
     pub manifold: Option<f64>,
+    /// Relative spread of the post diameters, uniform in `[−post_jitter, post_jitter)`
+    /// (0: the published, homogeneous array).
+    pub post_jitter: f64,
+    /// Seed of the post-diameter disorder.
+    pub seed: u64,
 }
 
 impl Default for Zhang2011 {
@@ -55,6 +76,8 @@ impl Default for Zhang2011 {
             scale: 1.0,
             throat: None,
             manifold: None,
+            post_jitter: 0.0,
+            seed: 0,
         }
     }
 }
@@ -116,11 +139,36 @@ impl Zhang2011 {
         })
     }
 
+    /// Post diameters (m), in the order of [`Lattice::centres`] (see the module
+    /// documentation for the disorder).
+    pub fn post_diameters(&self) -> Result<Vec<f64>> {
+        let lat = self.lattice()?;
+        let j = self.post_jitter;
+        if !(j.is_finite() && j >= 0.0 && j * lat.diameter < 0.5 * lat.throat) {
+            return Err(invalid(
+                "post_jitter",
+                j,
+                format!(
+                    "must be ≥ 0 with post_jitter × diameter below half the throat ({} m / {} m = {:.4})",
+                    crate::units::m(0.5 * lat.throat),
+                    crate::units::m(lat.diameter),
+                    0.5 * lat.throat / lat.diameter
+                ),
+            ));
+        }
+        let n = lat.centres()?.len();
+        let mut rng = Pcg64::seed_from_u64(self.seed);
+        Ok((0..n)
+            .map(|_| lat.diameter * (1.0 + j * (2.0 * uniform(&mut rng) - 1.0)))
+            .collect())
+    }
+
     /// Builds the medium, with notes on what differs from the published micromodel.
     pub fn build(&self) -> Result<Medium> {
         let lat = self.lattice()?;
+        let diameters = self.post_diameters()?;
         let mut m = lat
-            .build()?
+            .build_with_radii(|k| 0.5 * diameters[k])?
             .with_name(format!(
                 "zhang2011 {}×{} posts, scale {}",
                 self.rows, self.cols, self.scale
@@ -144,6 +192,20 @@ impl Zhang2011 {
                 self.scale,
                 crate::units::m(lat.diameter),
                 crate::units::m(THROAT * self.scale)
+            ));
+        }
+        if self.post_jitter > 0.0 {
+            let (lo, hi) = diameters
+                .iter()
+                .fold((f64::INFINITY, 0.0f64), |(lo, hi), &d| {
+                    (lo.min(d), hi.max(d))
+                });
+            m = m.with_note(format!(
+                "disordered: post diameters × (1 ± {}) uniform, seed {} ({} to {} m); the published array is homogeneous",
+                self.post_jitter,
+                self.seed,
+                crate::units::m(lo),
+                crate::units::m(hi)
             ));
         }
         if let Some(t) = self.throat {
