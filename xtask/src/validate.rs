@@ -1,4 +1,4 @@
-//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--plan]`:
+//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--plan]`:
 //! the drainage phase diagram.
 //!
 //! Every point of a (log M, log Ca) grid is a drainage run of `configs/drainage.toml` (quick
@@ -11,7 +11,9 @@
 //! point whose run directory holds a completed `summary.json` for the same scene is skipped,
 //! so an interrupted sweep resumes. The results go to `<out>`: `phase_diagram.{png,svg,csv,json}`,
 //! `saturation_profiles.png`, `patterns.png` and `report.md`.
-//! `--plan` prints each point's estimated cost and runs nothing.
+//! `--plan` prints each point's estimated cost and runs nothing. `--seed N` replaces the
+//! seed of the template's micromodel disorder (`geometry.medium.seed`), for the diagram of
+//! another realisation of the same medium; its default output folder ends in `_seedN`.
 
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
@@ -127,12 +129,20 @@ pub fn run(args: &[String]) -> Result<()> {
     } else {
         quick()
     };
+    let seed: Option<i64> = arg_value(args, "--seed")
+        .map(|s| {
+            s.parse::<u32>()
+                .map(i64::from)
+                .with_context(|| format!("--seed `{s}`: expected a non-negative integer"))
+        })
+        .transpose()?;
     let out = arg_value(args, "--out")
         .map(PathBuf::from)
         .unwrap_or_else(|| {
+            let suffix = seed.map_or(String::new(), |s| format!("_seed{s}"));
             crate::root()
                 .join("runs")
-                .join(format!("validate_{}", tier.name))
+                .join(format!("validate_{}{suffix}", tier.name))
         });
     let jobs: usize = arg_value(args, "--jobs")
         .map(|s| s.parse())
@@ -142,18 +152,34 @@ pub fn run(args: &[String]) -> Result<()> {
     let only = arg_value(args, "--only").map(str::to_string);
     for a in args {
         if a.starts_with("--")
-            && !["--quick", "--full", "--out", "--jobs", "--only", "--plan"].contains(&a.as_str())
+            && ![
+                "--quick", "--full", "--out", "--jobs", "--only", "--seed", "--plan",
+            ]
+            .contains(&a.as_str())
         {
             bail!(
-                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --plan"
+                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --plan"
             );
         }
     }
     let template_path = crate::root().join(tier.template);
     let template = std::fs::read_to_string(&template_path)
         .with_context(|| format!("reading {}", template_path.display()))?;
-    let template: toml::Table = toml::from_str(&template)
+    let mut template: toml::Table = toml::from_str(&template)
         .with_context(|| format!("parsing {}", template_path.display()))?;
+    if let Some(seed) = seed {
+        let medium = template
+            .get_mut("geometry")
+            .and_then(|g| g.get_mut("medium"))
+            .and_then(|m| m.as_table_mut())
+            .with_context(|| {
+                format!(
+                    "--seed: {} has no [geometry.medium] to seed",
+                    template_path.display()
+                )
+            })?;
+        medium.insert("seed".into(), toml::Value::Integer(seed));
+    }
 
     // The points, most expensive first so the pool finishes together.
     let mut points = Vec::new();
