@@ -34,8 +34,8 @@
 //!    The second branch is the stable front of a 2D model: on a lattice of grains a flat
 //!    front fills the pore bodies of a row together and encloses the wetting fluid of the
 //!    throats between them, which has no film or corner to drain through (measured in the
-//!    quick phase-diagram sweep at M = 10: `S` 0.72–0.78 with every channel invaded,
-//!    `Z` 0.93–0.96; docs/validation.md).
+//!    quick phase-diagram sweep on the regular lattice at M = 10: `S` 0.72–0.78 with every
+//!    channel invaded, `Z` 0.93–0.96; docs/validation.md).
 //! 2. Otherwise *crossover* if `S ≥ crossover_saturation` (0.65): too compact for fingering,
 //!    too rough or incomplete for a stable front.
 //! 3. Otherwise a fingering score `F = Σ_k weight_k · vote_k`, each vote the feature mapped

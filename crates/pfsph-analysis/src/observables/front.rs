@@ -13,9 +13,10 @@
 //! the pore space only in the throats between grains of one row. A flat front that fills
 //! every pore body leaves the wetting fluid of those throats trapped (in a 2D model it has
 //! no film or corner to drain through), and with the invader alone these lines read
-//! `h = 0`. Measured on the 12 patterns of the quick phase-diagram sweep, every one of them
-//! with all three channels invaded to the outlet: `w / max h` = 0.42–0.48 from the invader
-//! alone, 0.10–0.26 on the invaded zone (docs/validation.md).
+//! `h = 0`. Measured on the 12 patterns of the quick phase-diagram sweep on the regular
+//! lattice (no post disorder), every one with all three channels invaded to the outlet:
+//! `w / max h` = 0.42–0.48 from the invader alone, 0.09–0.18 on the invaded zone, at
+//! breakthrough (docs/validation.md).
 //!
 //! Then (Lenormand, Touboul & Zarcone 1988; the interface-width definition of
 //! Barabási & Stanley 1995, *Fractal Concepts in Surface Growth*, ch. 2):
