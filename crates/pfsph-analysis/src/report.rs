@@ -12,7 +12,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::classify::{Classification, ClassifierThresholds, Regime, RegimeFeatures, classify};
 use crate::clusters::{
-    Connectivity, DEFENDING_CONNECTIVITY, INVADING_CONNECTIVITY, TrappingStats, trapping_in_frame,
+    Connectivity, DEFENDING_CONNECTIVITY, INVADING_CONNECTIVITY, TrappingStats,
+    trapping_and_mask_frame,
 };
 use crate::error::{Result, insufficient, invalid_option};
 use crate::fractal::{
@@ -23,7 +24,7 @@ use crate::grid::{Cell, FlowDirection, Frame, LabelledGrid};
 use crate::morphology::characteristic_pore_size;
 use crate::observables::{
     FingerStats, FrontStats, InterfaceStats, SaturationProfile, breakthrough_frame, fingers_frame,
-    front_frame, inlet_connected_frame, interface, invaded_zone_frame, profile_frame,
+    front_frame, inlet_connected_frame, interface, invaded_zone, profile_frame,
 };
 
 /// Which estimator fills `fractal_dimension` (both are always reported when computable).
@@ -179,7 +180,8 @@ pub fn analyze(grid: &LabelledGrid, options: &AnalysisOptions) -> Result<Analysi
     let tip = (0..f.na)
         .rev()
         .find(|&a| (0..f.nt).any(|t| connected[f.idx(a, t)]));
-    let zone = invaded_zone_frame(&f, &connected)?;
+    let (trapping, trapped) = trapping_and_mask_frame(&f)?;
+    let zone = invaded_zone(&connected, &trapped);
     let (swept_saturation, invaded_zone_saturation) = match tip {
         Some(tip) => {
             let (mut inv, mut in_zone, mut pore) = (0usize, 0usize, 0usize);
@@ -203,7 +205,6 @@ pub fn analyze(grid: &LabelledGrid, options: &AnalysisOptions) -> Result<Analysi
         }
         None => (0.0, 0.0),
     };
-    let trapping = trapping_in_frame(&f)?;
     let front = front_frame(&f, &zone)?;
     let finger_stats = fingers_frame(&f, &connected, options.finger_section)?;
     let interface = interface(grid);

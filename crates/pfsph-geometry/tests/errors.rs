@@ -51,14 +51,14 @@ fn invalid_parameters_name_key_and_value() {
         "invalid parameter `throat` = 0: must be a positive, finite length in metres"
     );
     // Published proportions: half the throat / diameter = 20 µm / 300 µm = 0.0667.
-    assert_eq!(
-        msg(spec("kind = \"zhang2011\"\npost_jitter = 0.1")),
-        "invalid parameter `post_jitter` = 0.1: must be ≥ 0 with post_jitter × diameter below half the throat (2e-5 m / 3e-4 m = 0.0667)"
-    );
-    assert_eq!(
-        msg(spec("kind = \"zhang2011\"\npost_jitter = -0.01")),
-        "invalid parameter `post_jitter` = -0.01: must be ≥ 0 with post_jitter × diameter below half the throat (2e-5 m / 3e-4 m = 0.0667)"
-    );
+    for bad in ["0.1", "-0.01"] {
+        assert_eq!(
+            msg(spec(&format!("kind = \"zhang2011\"\npost_jitter = {bad}"))),
+            format!(
+                "invalid parameter `post_jitter` = {bad}: must be ≥ 0 with post_jitter × diameter below half the throat (2e-5 m / 3e-4 m = 0.0667)"
+            )
+        );
+    }
     assert_eq!(
         msg(spec("kind = \"zhang2011\"\nmanifold = -1e-4")),
         "invalid parameter `manifold` = -0.0001: must be a non-negative, finite length in metres"

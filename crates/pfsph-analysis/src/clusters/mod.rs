@@ -9,5 +9,5 @@ pub use trapping::{
     DEFENDING_CONNECTIVITY, INVADING_CONNECTIVITY, SizeBin, TrappingStats, defending_clusters,
     log2_histogram,
 };
-pub(crate) use trapping::{trapped_mask_frame, trapping_in_frame};
+pub(crate) use trapping::{trapped_mask_frame, trapping_and_mask_frame};
 pub use union_find::UnionFind;

@@ -96,22 +96,43 @@ fn defending_labels(f: &Frame) -> Result<(Vec<bool>, ComponentLabels, Vec<bool>)
     Ok((mask, labels, connected))
 }
 
-/// Per cell of the frame: whether it holds trapped defending fluid.
-pub(crate) fn trapped_mask_frame(f: &Frame) -> Result<Vec<bool>> {
-    let (_, labels, connected) = defending_labels(f)?;
-    Ok(labels
+/// Per cell: whether its defending cluster is trapped (labelled and not outlet-connected).
+fn trapped_mask(labels: &ComponentLabels, connected: &[bool]) -> Vec<bool> {
+    labels
         .labels
         .iter()
         .map(|&l| l > 0 && !connected[l as usize - 1])
-        .collect())
+        .collect()
 }
 
-pub(crate) fn trapping_in_frame(f: &Frame) -> Result<TrappingStats> {
+/// Per cell of the frame: whether it holds trapped defending fluid.
+pub(crate) fn trapped_mask_frame(f: &Frame) -> Result<Vec<bool>> {
+    let (_, labels, connected) = defending_labels(f)?;
+    Ok(trapped_mask(&labels, &connected))
+}
+
+/// The trapping statistics and the per-cell trapped mask from one labelling.
+pub(crate) fn trapping_and_mask_frame(f: &Frame) -> Result<(TrappingStats, Vec<bool>)> {
     let (mask, labels, connected) = defending_labels(f)?;
+    let trapped = trapped_mask(&labels, &connected);
+    Ok((trapping_from_labels(f, &mask, &labels, &connected), trapped))
+}
+
+fn trapping_in_frame(f: &Frame) -> Result<TrappingStats> {
+    let (mask, labels, connected) = defending_labels(f)?;
+    Ok(trapping_from_labels(f, &mask, &labels, &connected))
+}
+
+fn trapping_from_labels(
+    f: &Frame,
+    mask: &[bool],
+    labels: &ComponentLabels,
+    connected: &[bool],
+) -> TrappingStats {
     let mut trapped_sizes: Vec<usize> = labels
         .sizes
         .iter()
-        .zip(&connected)
+        .zip(connected)
         .filter(|&(_, &c)| !c)
         .map(|(&s, _)| s)
         .collect();
@@ -120,7 +141,7 @@ pub(crate) fn trapping_in_frame(f: &Frame) -> Result<TrappingStats> {
     let defending_cells = mask.iter().filter(|&&m| m).count();
     let pore_cells = f.cells.iter().filter(|c| c.is_pore()).count();
     let connected_clusters = connected.iter().filter(|&&c| c).count();
-    Ok(TrappingStats {
+    TrappingStats {
         connectivity: DEFENDING_CONNECTIVITY,
         pore_cells,
         defending_cells,
@@ -136,7 +157,7 @@ pub(crate) fn trapping_in_frame(f: &Frame) -> Result<TrappingStats> {
             .then(|| trapped_cells as f64 / trapped_sizes.len() as f64),
         size_distribution: log2_histogram(&trapped_sizes),
         trapped_sizes,
-    })
+    }
 }
 
 /// Histogram of positive sizes in bins [2^k, 2^(k+1) − 1], up to the largest occupied bin.

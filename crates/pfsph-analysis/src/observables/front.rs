@@ -68,18 +68,18 @@ pub struct FrontStats {
 /// Errors: no pore cell.
 pub fn front(grid: &LabelledGrid) -> Result<FrontStats> {
     let f = Frame::new(grid);
-    let c = invaded_zone_frame(&f, &inlet_connected_frame(&f))?;
-    front_frame(&f, &c)
+    let zone = invaded_zone(&inlet_connected_frame(&f), &trapped_mask_frame(&f)?);
+    front_frame(&f, &zone)
 }
 
-/// The invaded zone: inlet-connected invader (`connected`) or trapped defending fluid.
-pub(crate) fn invaded_zone_frame(f: &Frame, connected: &[bool]) -> Result<Vec<bool>> {
-    let trapped = trapped_mask_frame(f)?;
-    Ok(connected
+/// The invaded zone: inlet-connected invader (`connected`) or trapped defending fluid
+/// (`trapped`), per cell of the frame.
+pub(crate) fn invaded_zone(connected: &[bool], trapped: &[bool]) -> Vec<bool> {
+    connected
         .iter()
-        .zip(&trapped)
+        .zip(trapped)
         .map(|(&c, &t)| c || t)
-        .collect())
+        .collect()
 }
 
 /// Front heights h(t) in cells from the inlet edge, `None` for lines without pore cells.

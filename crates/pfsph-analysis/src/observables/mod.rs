@@ -12,7 +12,7 @@ pub(crate) use breakthrough::{breakthrough_frame, inlet_connected_frame};
 pub(crate) use fingers::fingers_frame;
 pub use fingers::{FingerStats, finger_count};
 pub use front::{FrontStats, front};
-pub(crate) use front::{front_frame, invaded_zone_frame};
+pub(crate) use front::{front_frame, invaded_zone};
 pub use interface::{InterfaceStats, interface};
 pub(crate) use saturation::profile_frame;
 pub use saturation::{SaturationProfile, saturation, saturation_profile};
