@@ -1,4 +1,4 @@
-//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--plan]`:
+//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--plan]`:
 //! the drainage phase diagram.
 //!
 //! Every point of a (log M, log Ca) grid is a drainage run of `configs/drainage.toml` (quick
@@ -14,6 +14,10 @@
 //! `--plan` prints each point's estimated cost and runs nothing. `--seed N` replaces the
 //! seed of the template's micromodel disorder (`geometry.medium.seed`), for the diagram of
 //! another realisation of the same medium; its default output folder ends in `_seedN`.
+//! `--log-m` and `--log-ca` replace the tier's grid (comma-separated log10 values) on the
+//! same micromodel; `--rows N` widens the micromodel to N whole posts across (N + 1
+//! channels). A point the density guard stops is rerun with both viscosities doubled
+//! ([`Tier::retries`]); the report marks it.
 
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
@@ -42,6 +46,13 @@ pub struct Tier {
     /// density excursion at M = 10, Oh = 0.025 runs), so the viscosities are raised to it and
     /// the Reynolds number falls below the target there.
     pub ohnesorge_min: f64,
+    /// How many times a point whose run stopped on the density guard is rerun with both
+    /// viscosities doubled (Ca and M kept; the Reynolds number falls 4-fold, the steps
+    /// double). Measured (docs/validation.md): on the third disorder seed the lightly damped
+    /// water behind the last posts grows a velocity noise of 15-20 × the injection velocity
+    /// and stops 5 of 12 quick points, at particle-scale acoustic Reynolds numbers
+    /// ρch/μ_w = 690-1410; with the viscosities doubled they run.
+    pub retries: u32,
 }
 
 fn quick() -> Tier {
@@ -52,6 +63,7 @@ fn quick() -> Tier {
         log_ca: vec![-2.5, -2.0, -1.5, -1.0],
         reynolds: 5.0,
         ohnesorge_min: 0.025,
+        retries: 2,
     }
 }
 
@@ -63,6 +75,7 @@ fn full() -> Tier {
         log_ca: vec![-3.0, -2.5, -2.0, -1.5, -1.0],
         reynolds: 2.0,
         ohnesorge_min: 0.025,
+        retries: 2,
     }
 }
 
@@ -101,6 +114,12 @@ pub struct PointResult {
     pub breakthrough_time: f64,
     /// Reynolds number on the throat.
     pub reynolds: f64,
+    /// Factor on both viscosities of the attempt reported: 1, or 2^k after k retries.
+    pub viscosity_factor: f64,
+    /// Runs it took: 1, or more where the density guard stopped an attempt and the point was
+    /// rerun with both viscosities doubled (the failed attempts are kept in
+    /// `points/<name>/run_failed_mu<factor>/`).
+    pub attempts: u32,
     /// Steps taken.
     pub steps: u64,
     /// Particles.
@@ -122,13 +141,36 @@ fn arg_value<'a>(args: &'a [String], key: &str) -> Option<&'a str> {
         .map(|s| s.as_str())
 }
 
+/// A comma-separated list of log10 values for `key`: finite, within ±4, at least one.
+fn parse_list(key: &str, list: &str) -> Result<Vec<f64>> {
+    let values = list
+        .split(',')
+        .map(|v| {
+            v.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite() && x.abs() <= 4.0)
+                .with_context(|| {
+                    format!("{key} `{list}`: `{v}` is not a log10 value between -4 and 4")
+                })
+        })
+        .collect::<Result<Vec<f64>>>()?;
+    Ok(values)
+}
+
 /// Entry point.
 pub fn run(args: &[String]) -> Result<()> {
-    let tier = if args.iter().any(|a| a == "--full") {
+    let mut tier = if args.iter().any(|a| a == "--full") {
         full()
     } else {
         quick()
     };
+    // `--log-m a,b` / `--log-ca a,b,c`: another grid on the tier's micromodel.
+    for (key, values) in [("--log-m", &mut tier.log_m), ("--log-ca", &mut tier.log_ca)] {
+        if let Some(list) = arg_value(args, key) {
+            *values = parse_list(key, list)?;
+        }
+    }
     let seed: Option<i64> = arg_value(args, "--seed")
         .map(|s| {
             s.parse::<u32>()
@@ -153,12 +195,13 @@ pub fn run(args: &[String]) -> Result<()> {
     for a in args {
         if a.starts_with("--")
             && ![
-                "--quick", "--full", "--out", "--jobs", "--only", "--seed", "--plan",
+                "--quick", "--full", "--out", "--jobs", "--only", "--seed", "--plan", "--log-m",
+                "--log-ca", "--rows",
             ]
             .contains(&a.as_str())
         {
             bail!(
-                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --plan"
+                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --plan"
             );
         }
     }
@@ -167,6 +210,28 @@ pub fn run(args: &[String]) -> Result<()> {
         .with_context(|| format!("reading {}", template_path.display()))?;
     let mut template: toml::Table = toml::from_str(&template)
         .with_context(|| format!("parsing {}", template_path.display()))?;
+    let rows: Option<i64> = arg_value(args, "--rows")
+        .map(|s| {
+            s.parse::<u32>()
+                .ok()
+                .filter(|&r| r >= 1)
+                .map(i64::from)
+                .with_context(|| format!("--rows `{s}`: expected a whole number of post rows ≥ 1"))
+        })
+        .transpose()?;
+    if let Some(rows) = rows {
+        let medium = template
+            .get_mut("geometry")
+            .and_then(|g| g.get_mut("medium"))
+            .and_then(|m| m.as_table_mut())
+            .with_context(|| {
+                format!(
+                    "--rows: {} has no [geometry.medium] to widen",
+                    template_path.display()
+                )
+            })?;
+        medium.insert("rows".into(), toml::Value::Integer(rows));
+    }
     if let Some(seed) = seed {
         let medium = template
             .get_mut("geometry")
@@ -193,8 +258,16 @@ pub fn run(args: &[String]) -> Result<()> {
             {
                 continue;
             }
-            let (scene, cost) = point_scene(&template, lm, lc, tier.reynolds, tier.ohnesorge_min)?;
-            points.push((name, lm, lc, scene, cost));
+            let (_, cost) = point_scene(&template, lm, lc, tier.reynolds, tier.ohnesorge_min)?;
+            let mut attempts = Vec::new();
+            for k in 0..=tier.retries {
+                // Viscosities × f: μ ∝ 1/√Re on the Reynolds bound, ∝ Oh on the floor.
+                let f = 2f64.powi(k as i32);
+                let re = tier.reynolds / (f * f);
+                let scene = point_scene(&template, lm, lc, re, tier.ohnesorge_min * f)?.0;
+                attempts.push((scene, f));
+            }
+            points.push((name, lm, lc, attempts, cost));
         }
     }
     points.sort_by(|a, b| b.4.total_cmp(&a.4));
@@ -239,10 +312,10 @@ pub fn run(args: &[String]) -> Result<()> {
                     .lock()
                     .map_err(|_| anyhow::anyhow!("queue poisoned"))?
                     .pop();
-                let Some((name, _, _, scene, _)) = next else {
+                let Some((name, _, _, attempts, _)) = next else {
                     return Ok(());
                 };
-                run_point(&pfsph, &out, &name, &scene, threads_per_job)?;
+                run_point(&pfsph, &out, &name, &attempts, threads_per_job)?;
             }
         }));
     }
@@ -254,8 +327,8 @@ pub fn run(args: &[String]) -> Result<()> {
 
     // Collect.
     let mut results = Vec::new();
-    for (name, lm, lc, _, _) in &points {
-        results.push(collect(&out, name, *lm, *lc)?);
+    for (name, lm, lc, attempts, _) in &points {
+        results.push(collect(&out, name, *lm, *lc, attempts)?);
     }
     results.sort_by(|a, b| {
         a.log_m
@@ -374,7 +447,17 @@ fn point_scene(
     Ok((toml::to_string(&t)?, cost))
 }
 
-fn run_point(pfsph: &Path, out: &Path, name: &str, scene: &str, threads: usize) -> Result<()> {
+/// Run one point: the first attempt's scene, and, while the run stops on the density guard,
+/// the next attempt's (viscosities doubled). A failed attempt's folder is kept as
+/// `run_failed_mu<factor>`. A point whose `scene.toml` is one of the attempts' and whose run
+/// completed is skipped (resume).
+fn run_point(
+    pfsph: &Path,
+    out: &Path,
+    name: &str,
+    attempts: &[(String, f64)],
+    threads: usize,
+) -> Result<()> {
     let dir = out.join("points").join(name);
     std::fs::create_dir_all(&dir)?;
     let scene_path = dir.join("scene.toml");
@@ -382,38 +465,75 @@ fn run_point(pfsph: &Path, out: &Path, name: &str, scene: &str, threads: usize) 
     if let (Ok(old), Ok(summary)) = (
         std::fs::read_to_string(&scene_path),
         std::fs::read_to_string(run_dir.join("summary.json")),
-    ) && old == scene
+    ) && attempts.iter().any(|(scene, _)| *scene == old)
         && summary.contains("\"status\": \"completed\"")
     {
         eprintln!("xtask validate: {name}: already done, skipped");
         return Ok(());
     }
-    std::fs::write(&scene_path, scene)?;
-    let t0 = Instant::now();
-    let status = Command::new(pfsph)
-        .arg("--threads")
-        .arg(threads.to_string())
-        .arg("run")
-        .arg(&scene_path)
-        .arg("--out")
-        .arg(&run_dir)
-        .arg("--quiet")
-        .status()
-        .with_context(|| format!("running {}", pfsph.display()))?;
-    eprintln!(
-        "xtask validate: {name}: {} in {:.0} s",
-        if status.success() { "done" } else { "FAILED" },
-        t0.elapsed().as_secs_f64()
-    );
+    for (k, (scene, factor)) in attempts.iter().enumerate() {
+        if k > 0 {
+            let kept = dir.join(format!("run_failed_mu{}", attempts[k - 1].1));
+            if kept.exists() {
+                std::fs::remove_dir_all(&kept)
+                    .with_context(|| format!("removing {}", kept.display()))?;
+            }
+            std::fs::rename(&run_dir, &kept)
+                .with_context(|| format!("keeping the failed attempt as {}", kept.display()))?;
+            eprintln!(
+                "xtask validate: {name}: the density guard stopped the run with viscosities × {}; rerunning with × {factor} (Ca and M kept; failed attempt kept in {})",
+                attempts[k - 1].1,
+                kept.display()
+            );
+        }
+        std::fs::write(&scene_path, scene)?;
+        let t0 = Instant::now();
+        let status = Command::new(pfsph)
+            .arg("--threads")
+            .arg(threads.to_string())
+            .arg("run")
+            .arg(&scene_path)
+            .arg("--out")
+            .arg(&run_dir)
+            .arg("--quiet")
+            .status()
+            .with_context(|| format!("running {}", pfsph.display()))?;
+        eprintln!(
+            "xtask validate: {name}: {} in {:.0} s",
+            if status.success() { "done" } else { "FAILED" },
+            t0.elapsed().as_secs_f64()
+        );
+        if status.success() || !stopped_on_density_guard(&run_dir) {
+            break;
+        }
+    }
     Ok(())
+}
+
+/// Whether the run in `run_dir` stopped on the density guard (its `summary.json` error).
+fn stopped_on_density_guard(run_dir: &Path) -> bool {
+    std::fs::read_to_string(run_dir.join("summary.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+        .and_then(|s| s["error"].as_str().map(|e| e.contains("density excursion")))
+        .unwrap_or(false)
 }
 
 fn num(v: &serde_json::Value) -> f64 {
     v.as_f64().unwrap_or(f64::NAN)
 }
 
-fn collect(out: &Path, name: &str, log_m: f64, log_ca: f64) -> Result<PointResult> {
-    let dir = out.join("points").join(name).join("run");
+fn collect(
+    out: &Path,
+    name: &str,
+    log_m: f64,
+    log_ca: f64,
+    attempts: &[(String, f64)],
+) -> Result<PointResult> {
+    let point_dir = out.join("points").join(name);
+    let scene = std::fs::read_to_string(point_dir.join("scene.toml")).unwrap_or_default();
+    let attempt = attempts.iter().position(|(s, _)| *s == scene).unwrap_or(0);
+    let dir = point_dir.join("run");
     let text = std::fs::read_to_string(dir.join("summary.json")).unwrap_or_default();
     let s: serde_json::Value = serde_json::from_str(&text).unwrap_or(serde_json::Value::Null);
     let d = &s["drainage"];
@@ -461,6 +581,8 @@ fn collect(out: &Path, name: &str, log_m: f64, log_ca: f64) -> Result<PointResul
         fingers: num(&at["fingers"]),
         breakthrough_time: num(&d["breakthrough_time"]),
         reynolds: num(&d["reynolds"]),
+        viscosity_factor: attempts.get(attempt).map_or(f64::NAN, |a| a.1),
+        attempts: attempt as u32 + 1,
         steps: s["steps"].as_u64().unwrap_or(0),
         particles: ["fluid", "solid", "buffer"]
             .iter()
@@ -475,11 +597,11 @@ fn collect(out: &Path, name: &str, log_m: f64, log_ca: f64) -> Result<PointResul
 
 fn write_csv(path: &Path, results: &[PointResult]) -> Result<()> {
     let mut s = String::from(
-        "log_m,log_ca,m,ca,log_ca_measured,ca_measured,regime,saturation_breakthrough,fractal_dimension,trapped_fraction,front_width_m,fingers,breakthrough_time_s,reynolds,steps,particles,wall_seconds,status\n",
+        "log_m,log_ca,m,ca,log_ca_measured,ca_measured,regime,saturation_breakthrough,fractal_dimension,trapped_fraction,front_width_m,fingers,breakthrough_time_s,reynolds,viscosity_factor,attempts,steps,particles,wall_seconds,status\n",
     );
     for r in results {
         s.push_str(&format!(
-            "{},{},{:e},{:e},{:.4},{:e},{},{:.4},{:.4},{:.4},{:e},{},{:e},{:.3},{},{},{:.1},\"{}\"\n",
+            "{},{},{:e},{:e},{:.4},{:e},{},{:.4},{:.4},{:.4},{:e},{},{:e},{:.3},{},{},{},{},{:.1},\"{}\"\n",
             r.log_m,
             r.log_ca,
             r.m,
@@ -494,6 +616,8 @@ fn write_csv(path: &Path, results: &[PointResult]) -> Result<()> {
             r.fingers,
             r.breakthrough_time,
             r.reynolds,
+            r.viscosity_factor,
+            r.attempts,
             r.steps,
             r.particles,
             r.wall_seconds,
@@ -502,4 +626,89 @@ fn write_csv(path: &Path, results: &[PointResult]) -> Result<()> {
     }
     std::fs::write(path, s)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn template() -> toml::Table {
+        let path = crate::root().join(quick().template);
+        toml::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+    }
+
+    fn viscosity_of(scene: &str) -> (f64, f64, f64) {
+        let t: toml::Table = toml::from_str(scene).unwrap();
+        let fl = t["fluid"].as_array().unwrap();
+        (
+            fl[0]["viscosity"].as_float().unwrap(),
+            fl[1]["viscosity_ratio"].as_float().unwrap(),
+            t["inflow"]["capillary_number"].as_float().unwrap(),
+        )
+    }
+
+    /// The retry's scene doubles both viscosities and keeps Ca and M, both where the Reynolds
+    /// bound sets the viscosity (M = 10, Ca = 0.1: μ_n = √(ρ Ca σ w M/Re) = 8.944e-3 Pa·s)
+    /// and where the Ohnesorge floor does (M = 10, Ca = 10^-2.5: μ_w = 0.025 √(ρσh) =
+    /// 5.0e-4 Pa·s).
+    #[test]
+    fn a_retry_doubles_both_viscosities_and_keeps_ca_and_m() {
+        let t = template();
+        let tier = quick();
+        for (log_ca, mu_w) in [(-1.0, 8.944_271_9e-4), (-2.5, 5.0e-4)] {
+            let first = point_scene(&t, 1.0, log_ca, tier.reynolds, tier.ohnesorge_min)
+                .unwrap()
+                .0;
+            let retry = point_scene(
+                &t,
+                1.0,
+                log_ca,
+                tier.reynolds / 4.0,
+                tier.ohnesorge_min * 2.0,
+            )
+            .unwrap()
+            .0;
+            let (a, b) = (viscosity_of(&first), viscosity_of(&retry));
+            assert!(
+                (a.0 - mu_w).abs() < 1e-7 * mu_w,
+                "μ_w {} against {mu_w}",
+                a.0
+            );
+            assert!((b.0 - 2.0 * a.0).abs() < 1e-12 * a.0, "{b:?} against {a:?}");
+            assert_eq!((a.1, a.2), (b.1, b.2));
+            assert_eq!(a.1, 10.0);
+            assert!((a.2 - 10f64.powf(log_ca)).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn grid_lists_are_parsed_and_bad_values_named() {
+        assert_eq!(
+            parse_list("--log-m", "-0.5, 0,1").unwrap(),
+            vec![-0.5, 0.0, 1.0]
+        );
+        let e = parse_list("--log-ca", "-1,x").unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "--log-ca `-1,x`: `x` is not a log10 value between -4 and 4"
+        );
+        assert!(parse_list("--log-ca", "-9").is_err());
+    }
+
+    #[test]
+    fn the_density_guard_stop_is_recognised_from_the_summary() {
+        let dir = std::env::temp_dir().join(format!("pfsph_xtask_guard_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let write = |error: &str| {
+            let s = serde_json::json!({"status": "failed", "error": error});
+            std::fs::write(dir.join("summary.json"), s.to_string()).unwrap();
+        };
+        write("density excursion at step 2768 (t = 1.5e-4 s): particle id 767 …");
+        assert!(stopped_on_density_guard(&dir));
+        write("solid penetration at step 10 …");
+        assert!(!stopped_on_density_guard(&dir));
+        std::fs::remove_file(dir.join("summary.json")).unwrap();
+        assert!(!stopped_on_density_guard(&dir));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }

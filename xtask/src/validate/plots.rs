@@ -335,12 +335,13 @@ pub fn report(
         tier.name
     ));
     s.push_str(&format!(
-        "Template `{template}`; {} points; viscosities chosen for Re = {} on the narrowest throat, raised where needed so that both fluids have an Ohnesorge number μ/√(ρσh) ≥ {} (the Re column gives what each point ran at); sweep wall time {seconds:.0} s.\n\n",
+        "Template `{template}`; {} points; viscosities chosen for Re = {} on the narrowest throat, raised where needed so that both fluids have an Ohnesorge number μ/√(ρσh) ≥ {} (the Re column gives what each point ran at); a point the density guard stopped is rerun with both viscosities doubled, up to {} time(s) (Ca and M kept; the μ column gives the factor of the run reported); sweep wall time {seconds:.0} s.\n\n",
         results.len(),
         tier.reynolds,
-        tier.ohnesorge_min
+        tier.ohnesorge_min,
+        tier.retries
     ));
-    s.push_str("| log M | log Ca | log Ca measured | regime | reference | S_bt | D (box) | trapped | fingers | Re | steps | wall (s) | status |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    s.push_str("| log M | log Ca | log Ca measured | regime | reference | S_bt | D (box) | trapped | fingers | Re | μ × | steps | wall (s) | status |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     let mut agree = 0;
     for r in results {
         let reference = reference_regime(r.log_m, r.log_ca, shift);
@@ -348,7 +349,7 @@ pub fn report(
             agree += 1;
         }
         s.push_str(&format!(
-            "| {:+.1} | {:+.1} | {:+.2} | {} | {} | {:.3} | {:.3} | {:.3} | {} | {:.2} | {} | {:.0} | {} |\n",
+            "| {:+.1} | {:+.1} | {:+.2} | {} | {} | {:.3} | {:.3} | {:.3} | {} | {:.2} | {}{} | {} | {:.0} | {} |\n",
             r.log_m,
             r.log_ca,
             r.log_ca_measured,
@@ -359,6 +360,8 @@ pub fn report(
             r.trapped_fraction,
             r.fingers,
             r.reynolds,
+            r.viscosity_factor,
+            if r.attempts > 1 { " (retry)" } else { "" },
             r.steps,
             r.wall_seconds,
             r.status
