@@ -219,31 +219,20 @@ pub fn run(args: &[String]) -> Result<()> {
                 .with_context(|| format!("--rows `{s}`: expected a whole number of post rows ≥ 1"))
         })
         .transpose()?;
-    if let Some(rows) = rows {
-        let medium = template
+    // `--rows N` and `--seed N` set keys of the template's `[geometry.medium]`.
+    for (option, key, value) in [("--rows", "rows", rows), ("--seed", "seed", seed)] {
+        let Some(value) = value else { continue };
+        template
             .get_mut("geometry")
             .and_then(|g| g.get_mut("medium"))
             .and_then(|m| m.as_table_mut())
             .with_context(|| {
                 format!(
-                    "--rows: {} has no [geometry.medium] to widen",
+                    "{option}: {} has no [geometry.medium] to set `{key}` in",
                     template_path.display()
                 )
-            })?;
-        medium.insert("rows".into(), toml::Value::Integer(rows));
-    }
-    if let Some(seed) = seed {
-        let medium = template
-            .get_mut("geometry")
-            .and_then(|g| g.get_mut("medium"))
-            .and_then(|m| m.as_table_mut())
-            .with_context(|| {
-                format!(
-                    "--seed: {} has no [geometry.medium] to seed",
-                    template_path.display()
-                )
-            })?;
-        medium.insert("seed".into(), toml::Value::Integer(seed));
+            })?
+            .insert(key.into(), toml::Value::Integer(value));
     }
 
     // The points, most expensive first so the pool finishes together.
