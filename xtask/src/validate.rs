@@ -143,8 +143,7 @@ fn arg_value<'a>(args: &'a [String], key: &str) -> Option<&'a str> {
 
 /// A comma-separated list of log10 values for `key`: finite, within ±4, at least one.
 fn parse_list(key: &str, list: &str) -> Result<Vec<f64>> {
-    let values = list
-        .split(',')
+    list.split(',')
         .map(|v| {
             v.trim()
                 .parse::<f64>()
@@ -154,8 +153,48 @@ fn parse_list(key: &str, list: &str) -> Result<Vec<f64>> {
                     format!("{key} `{list}`: `{v}` is not a log10 value between -4 and 4")
                 })
         })
-        .collect::<Result<Vec<f64>>>()?;
-    Ok(values)
+        .collect()
+}
+
+/// The value of option `key` as a whole number ≥ `min`, if given; `expected` names it.
+fn whole_number(args: &[String], key: &str, min: u32, expected: &str) -> Result<Option<i64>> {
+    arg_value(args, key)
+        .map(|s| {
+            s.parse::<u32>()
+                .ok()
+                .filter(|&v| v >= min)
+                .map(i64::from)
+                .with_context(|| format!("{key} `{s}`: expected {expected}"))
+        })
+        .transpose()
+}
+
+/// The scenes of a point's attempts, each with its viscosity factor f = 2^k (k = 0 ..=
+/// `tier.retries`), and the first attempt's cost. Viscosities × f: μ ∝ 1/√Re on the
+/// Reynolds bound, ∝ Oh on the floor, so attempt k runs at Re/f² and Oh_min·f.
+fn attempt_scenes(
+    template: &toml::Table,
+    tier: &Tier,
+    log_m: f64,
+    log_ca: f64,
+) -> Result<(Vec<(String, f64)>, f64)> {
+    let mut attempts = Vec::new();
+    let mut cost = 0.0;
+    for k in 0..=tier.retries {
+        let f = 2f64.powi(k as i32);
+        let (scene, c) = point_scene(
+            template,
+            log_m,
+            log_ca,
+            tier.reynolds / (f * f),
+            tier.ohnesorge_min * f,
+        )?;
+        if k == 0 {
+            cost = c;
+        }
+        attempts.push((scene, f));
+    }
+    Ok((attempts, cost))
 }
 
 /// Entry point.
@@ -171,13 +210,7 @@ pub fn run(args: &[String]) -> Result<()> {
             *values = parse_list(key, list)?;
         }
     }
-    let seed: Option<i64> = arg_value(args, "--seed")
-        .map(|s| {
-            s.parse::<u32>()
-                .map(i64::from)
-                .with_context(|| format!("--seed `{s}`: expected a non-negative integer"))
-        })
-        .transpose()?;
+    let seed = whole_number(args, "--seed", 0, "a non-negative integer")?;
     let out = arg_value(args, "--out")
         .map(PathBuf::from)
         .unwrap_or_else(|| {
@@ -210,15 +243,7 @@ pub fn run(args: &[String]) -> Result<()> {
         .with_context(|| format!("reading {}", template_path.display()))?;
     let mut template: toml::Table = toml::from_str(&template)
         .with_context(|| format!("parsing {}", template_path.display()))?;
-    let rows: Option<i64> = arg_value(args, "--rows")
-        .map(|s| {
-            s.parse::<u32>()
-                .ok()
-                .filter(|&r| r >= 1)
-                .map(i64::from)
-                .with_context(|| format!("--rows `{s}`: expected a whole number of post rows ≥ 1"))
-        })
-        .transpose()?;
+    let rows = whole_number(args, "--rows", 1, "a whole number of post rows ≥ 1")?;
     // `--rows N` and `--seed N` set keys of the template's `[geometry.medium]`.
     for (option, key, value) in [("--rows", "rows", rows), ("--seed", "seed", seed)] {
         let Some(value) = value else { continue };
@@ -247,15 +272,7 @@ pub fn run(args: &[String]) -> Result<()> {
             {
                 continue;
             }
-            let (_, cost) = point_scene(&template, lm, lc, tier.reynolds, tier.ohnesorge_min)?;
-            let mut attempts = Vec::new();
-            for k in 0..=tier.retries {
-                // Viscosities × f: μ ∝ 1/√Re on the Reynolds bound, ∝ Oh on the floor.
-                let f = 2f64.powi(k as i32);
-                let re = tier.reynolds / (f * f);
-                let scene = point_scene(&template, lm, lc, re, tier.ohnesorge_min * f)?.0;
-                attempts.push((scene, f));
-            }
+            let (attempts, cost) = attempt_scenes(&template, &tier, lm, lc)?;
             points.push((name, lm, lc, attempts, cost));
         }
     }
@@ -645,19 +662,9 @@ mod tests {
         let t = template();
         let tier = quick();
         for (log_ca, mu_w) in [(-1.0, 8.944_271_9e-4), (-2.5, 5.0e-4)] {
-            let first = point_scene(&t, 1.0, log_ca, tier.reynolds, tier.ohnesorge_min)
-                .unwrap()
-                .0;
-            let retry = point_scene(
-                &t,
-                1.0,
-                log_ca,
-                tier.reynolds / 4.0,
-                tier.ohnesorge_min * 2.0,
-            )
-            .unwrap()
-            .0;
-            let (a, b) = (viscosity_of(&first), viscosity_of(&retry));
+            let (attempts, _) = attempt_scenes(&t, &tier, 1.0, log_ca).unwrap();
+            assert_eq!(attempts[1].1, 2.0);
+            let (a, b) = (viscosity_of(&attempts[0].0), viscosity_of(&attempts[1].0));
             assert!(
                 (a.0 - mu_w).abs() < 1e-7 * mu_w,
                 "μ_w {} against {mu_w}",
