@@ -1,4 +1,4 @@
-//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--plan]`:
+//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--reynolds R] [--dx X] [--plan]`:
 //! the drainage phase diagram.
 //!
 //! Every point of a (log M, log Ca) grid is a drainage run of `configs/drainage.toml` (quick
@@ -16,7 +16,9 @@
 //! another realisation of the same medium; its default output folder ends in `_seedN`.
 //! `--log-m` and `--log-ca` replace the tier's grid (comma-separated log10 values) on the
 //! same micromodel; `--rows N` widens the micromodel to N whole posts across (N + 1
-//! channels). A point the density guard stops is rerun with both viscosities doubled
+//! channels); `--reynolds R` replaces the tier's target Reynolds number (the viscosities
+//! scale as 1/√R where the Reynolds bound sets them); `--dx X` replaces the particle spacing
+//! (m), for a resolution study of the same micromodel. A point the density guard stops is rerun with both viscosities doubled
 //! ([`Tier::retries`]); the report marks it.
 
 use anyhow::{Context, Result, bail};
@@ -156,6 +158,27 @@ fn parse_list(key: &str, list: &str) -> Result<Vec<f64>> {
         .collect()
 }
 
+/// The target Reynolds number of `--reynolds`: finite, in (0, 100].
+fn parse_reynolds(s: &str) -> Result<f64> {
+    s.trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|r| r.is_finite() && *r > 0.0 && *r <= 100.0)
+        .with_context(|| format!("--reynolds `{s}`: expected a Reynolds number in (0, 100]"))
+}
+
+/// The particle spacing of `--dx` (m): finite, positive, and at most half the throat (a
+/// throat needs two particles across to be open at all).
+fn parse_dx(s: &str, throat: f64) -> Result<f64> {
+    s.trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|dx| dx.is_finite() && *dx > 0.0 && *dx <= 0.5 * throat)
+        .with_context(|| {
+            format!("--dx `{s}`: expected a particle spacing in metres, > 0 and ≤ half the throat ({throat:e} m)")
+        })
+}
+
 /// The value of option `key` as a whole number ≥ `min`, if given; `expected` names it.
 fn whole_number(args: &[String], key: &str, min: u32, expected: &str) -> Result<Option<i64>> {
     arg_value(args, key)
@@ -210,6 +233,10 @@ pub fn run(args: &[String]) -> Result<()> {
             *values = parse_list(key, list)?;
         }
     }
+    // `--reynolds R`: another target Reynolds number on the throat (a study of inertia).
+    if let Some(r) = arg_value(args, "--reynolds") {
+        tier.reynolds = parse_reynolds(r)?;
+    }
     let seed = whole_number(args, "--seed", 0, "a non-negative integer")?;
     let out = arg_value(args, "--out")
         .map(PathBuf::from)
@@ -228,13 +255,23 @@ pub fn run(args: &[String]) -> Result<()> {
     for a in args {
         if a.starts_with("--")
             && ![
-                "--quick", "--full", "--out", "--jobs", "--only", "--seed", "--plan", "--log-m",
-                "--log-ca", "--rows",
+                "--quick",
+                "--full",
+                "--out",
+                "--jobs",
+                "--only",
+                "--seed",
+                "--plan",
+                "--log-m",
+                "--log-ca",
+                "--rows",
+                "--reynolds",
+                "--dx",
             ]
             .contains(&a.as_str())
         {
             bail!(
-                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --plan"
+                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --dx X, --plan"
             );
         }
     }
@@ -243,6 +280,16 @@ pub fn run(args: &[String]) -> Result<()> {
         .with_context(|| format!("reading {}", template_path.display()))?;
     let mut template: toml::Table = toml::from_str(&template)
         .with_context(|| format!("parsing {}", template_path.display()))?;
+    // `--dx X`: another particle spacing (m), for a resolution study at fixed geometry.
+    if let Some(dx) = arg_value(args, "--dx") {
+        let throat = get_f64(&template, &["geometry", "medium", "throat"])?;
+        let dx = parse_dx(dx, throat)?;
+        template
+            .get_mut("resolution")
+            .and_then(|r| r.as_table_mut())
+            .with_context(|| format!("--dx: {} has no [resolution]", template_path.display()))?
+            .insert("dx".into(), toml::Value::Float(dx));
+    }
     let rows = whole_number(args, "--rows", 1, "a whole number of post rows ≥ 1")?;
     // `--rows N` and `--seed N` set keys of the template's `[geometry.medium]`.
     for (option, key, value) in [("--rows", "rows", rows), ("--seed", "seed", seed)] {
@@ -689,6 +736,38 @@ mod tests {
             "--log-ca `-1,x`: `x` is not a log10 value between -4 and 4"
         );
         assert!(parse_list("--log-ca", "-9").is_err());
+    }
+
+    /// `--reynolds` and `--dx` are parsed with the bad value named, and a 16-fold lower target raises
+    /// the viscosities 4-fold where the Reynolds bound sets them (M = 10, Ca = 0.1: μ_w from
+    /// 8.944e-4 to 3.578e-3 Pa·s), Ca and M kept.
+    #[test]
+    fn reynolds_and_dx_options_are_checked_and_a_lower_target_raises_the_viscosities() {
+        assert_eq!(parse_reynolds("0.25").unwrap(), 0.25);
+        for bad in ["0", "-1", "nan", "1e3", "x"] {
+            assert_eq!(
+                parse_reynolds(bad).unwrap_err().to_string(),
+                format!("--reynolds `{bad}`: expected a Reynolds number in (0, 100]")
+            );
+        }
+        assert_eq!(parse_dx("2.5e-6", 2e-5).unwrap(), 2.5e-6);
+        for bad in ["0", "-1e-6", "1.1e-5", "inf", "dx"] {
+            assert_eq!(
+                parse_dx(bad, 2e-5).unwrap_err().to_string(),
+                format!(
+                    "--dx `{bad}`: expected a particle spacing in metres, > 0 and ≤ half the throat (2e-5 m)"
+                )
+            );
+        }
+        let t = template();
+        let mut tier = quick();
+        let (base, _) = attempt_scenes(&t, &tier, 1.0, -1.0).unwrap();
+        tier.reynolds /= 16.0;
+        let (low, _) = attempt_scenes(&t, &tier, 1.0, -1.0).unwrap();
+        let (a, b) = (viscosity_of(&base[0].0), viscosity_of(&low[0].0));
+        assert!((a.0 - 8.944_271_9e-4).abs() < 1e-10, "{a:?}");
+        assert!((b.0 - 4.0 * a.0).abs() < 1e-12 * b.0, "{b:?} against {a:?}");
+        assert_eq!((a.1, a.2), (b.1, b.2));
     }
 
     #[test]
