@@ -5,22 +5,24 @@ Usage: python3 scripts/film_profile.py RUN_DIR [RUN_DIR ...]   (needs numpy)
        python3 scripts/film_profile.py --self-test
 
 For each run directory (a `pfsph run` output with `final.csv`, `scene.toml` and
-`summary.json`), over the fluid particles of the porous region (the x range of the posts),
-it takes those near a finger (within one throat width of an invading particle) and bins
-them by their distance to the nearest solid particle, less Δx/2 (the wall surface lies half
-a spacing outside the outermost solid particle), in bins Δx wide. It prints, per bin, the
-fraction that is invading fluid, and two numbers:
+`summary.json`), over the fluid particles of the porous region (the region the run's own
+analysis rasterised), it takes those near a finger (within half that analysis's pore size
+2A/P of an invading particle: for a slit of width w, 2A/P = w) and bins them by their distance to the nearest solid particle,
+less Δx/2 (the wall surface lies half a spacing outside the outermost solid particle), in
+bins Δx wide. It prints, per bin, the fraction that is invading fluid, and two numbers:
 
 - t_half (µm): the lower edge of the first bin at least half invading: on a lattice, the
   distance from the wall to the first invading layer, the film thickness;
-- fill: the invading fraction of all the fluid near the fingers;
+- fill: the invading fraction of all the fluid near the fingers.
 
-and the thickness the film law gives for the defending fluid's capillary number
-Ca_w = μ_w v/σ, with v the mean pore velocity of the run: Aussillous & Quéré (2000),
-t/r = 1.34 Ca_w^(2/3) / (1 + 3.35 Ca_w^(2/3)) (Bretherton's 1.34 Ca^(2/3) at small Ca, the
-Taylor 1961 plateau at large Ca), with r half the nominal throat. The law is for a long
-bubble in a tube; here it is an order-of-magnitude reference for a finger in a channel,
-not a prediction to a few per cent.
+The run's own analysis measures the same on its raster at breakthrough (`films` in
+summary.json, pfsph-analysis `observables::films`); this script does it on the particles
+of the final state, an independent estimate. It also prints what the film law gives for
+the defending fluid's capillary number Ca_w = μ_w v/σ, with v the mean pore velocity of
+the run: Aussillous & Quéré (2000), t/r = 1.34 Ca_w^(2/3) / (1 + 3.35 Ca_w^(2/3))
+(Bretherton's 1.34 Ca^(2/3) at small Ca, the Taylor 1961 plateau at large Ca), with r half
+the nominal throat. The law is for a long bubble in a tube; here it is an
+order-of-magnitude reference for a finger in a channel, not a prediction to a few per cent.
 """
 
 import json
@@ -46,9 +48,10 @@ def nearest(points, targets, chunk=2048):
     return out
 
 
-def film_stats(xy, kind, phase, dx, throat, x_range):
+def film_stats(xy, kind, phase, dx, near_distance, x_range):
     """Film profile of one configuration: particles at `xy` (n × 2, m), `kind` 0 fluid /
-    1 solid, `phase` 1 for the invading fluid; the porous region is `x_range` (m).
+    1 solid, `phase` 1 for the invading fluid; the porous region is `x_range` (m); fluid
+    within `near_distance` (m) of an invading particle counts.
 
     Returns (rows, t_half, fill): rows (bin lower edge (m), count, invading fraction) for
     bins of width Δx of the distance to the wall surface, t_half the lower edge of the first
@@ -60,7 +63,7 @@ def film_stats(xy, kind, phase, dx, throat, x_range):
     inv = porous & (phase == 1)
     if not inv.any():
         return [], float("nan"), float("nan")
-    near = porous & (nearest(xy, xy[inv]) <= throat)
+    near = porous & (nearest(xy, xy[inv]) <= near_distance)
     # Distance to the wall surface, which lies Δx/2 outside the outermost solid particle.
     d = nearest(xy[near], xy[solid]) - 0.5 * dx
     is_inv = (phase == 1)[near]
@@ -92,12 +95,14 @@ def profile(run):
     xy = np.column_stack([a["x"], a["y"]])
     kind = a["kind"].astype(int)
     phase = a["phase"].astype(int)
-    # The posts: solid particles away from the top and bottom walls.
-    solid = kind == 1
-    ys = xy[solid, 1]
-    inner = solid & (xy[:, 1] > ys.min() + 3 * dx) & (xy[:, 1] < ys.max() - 3 * dx)
-    x_range = (xy[inner, 0].min(), xy[inner, 0].max())
-    rows, t_half, fill = film_stats(xy, kind, phase, dx, throat, x_range)
+    # The region and the "near" distance of the run's own analysis: the porous region it
+    # rasterised and half its pore size 2A/P (`films` in summary.json uses the same).
+    d = summary["drainage"]
+    grid = (d.get("at_breakthrough") or d["at_end"])["grid"]
+    x0 = grid["origin"][0]
+    x_range = (x0, x0 + grid["nx"] * grid["cell_size"])
+    near = 0.5 * grid["pore_size"]
+    rows, t_half, fill = film_stats(xy, kind, phase, dx, near, x_range)
     ca_w = ca / m
     law = aussillous_quere(ca_w) * 0.5 * throat
     return {
@@ -133,7 +138,7 @@ def self_test():
                 kind.append(1)
                 phase.append(2)
     rows, t_half, fill = film_stats(
-        np.array(pts), np.array(kind), np.array(phase), dx, 12 * dx, (0.0, 40 * dx)
+        np.array(pts), np.array(kind), np.array(phase), dx, 6 * dx, (0.0, 40 * dx)
     )
     assert abs(t_half - 3 * dx) < 1e-12, (t_half, rows)
     assert abs(fill - 0.5) < 1e-12, fill

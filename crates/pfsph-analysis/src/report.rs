@@ -23,8 +23,9 @@ use crate::fractal::{
 use crate::grid::{Cell, FlowDirection, Frame, LabelledGrid};
 use crate::morphology::characteristic_pore_size;
 use crate::observables::{
-    FingerStats, FrontStats, InterfaceStats, SaturationProfile, breakthrough_frame, fingers_frame,
-    front_frame, inlet_connected_frame, interface, invaded_zone, profile_frame,
+    FilmStats, FingerStats, FrontStats, InterfaceStats, SaturationProfile, breakthrough_frame,
+    films, fingers_frame, front_frame, inlet_connected_frame, interface, invaded_zone,
+    profile_frame,
 };
 
 /// Which estimator fills `fractal_dimension` (both are always reported when computable).
@@ -132,6 +133,9 @@ pub struct AnalysisReport {
     pub finger_stats: FingerStats,
     /// Invading–defending interface.
     pub interface: InterfaceStats,
+    /// Wetting films left by the invader (absent in reports written before it was added).
+    #[serde(default)]
+    pub films: FilmStats,
     /// Connectivity used for each phase.
     pub connectivity: ConnectivityUsed,
     /// The regime.
@@ -268,6 +272,7 @@ pub fn analyze(grid: &LabelledGrid, options: &AnalysisOptions) -> Result<Analysi
         fingers: finger_stats.count,
         finger_stats,
         interface,
+        films: films(grid),
         connectivity: ConnectivityUsed {
             invading: INVADING_CONNECTIVITY,
             defending: DEFENDING_CONNECTIVITY,

@@ -435,41 +435,19 @@ pub fn report(
                 .total_cmp(&b.log_m)
                 .then(a.log_ca.total_cmp(&b.log_ca))
         });
-        s.push_str("\nWetting films (why viscous fingering does not become compact at high rate on this domain): a finger leaves a film of the resident fluid on the posts whose thickness grows with the resident fluid's capillary number Ca_w = Ca/M, t/r = 1.34 Ca_w^(2/3)/(1 + 3.35 Ca_w^(2/3)) (Aussillous & Quéré 2000; r the throat half-width), so a finger fills 1 − t/r of its channel. Where every channel already carries a finger, the breakthrough saturation falls with the rate as the films thicken; in a micromodel of many channels a faster invader also opens more of them, which can outweigh the films (measured fills: `python3 scripts/film_profile.py <out>/points/*/run`, docs/validation.md):\n\n");
+        s.push_str("\nWetting films (why viscous fingering does not become compact at high rate on this domain): a finger leaves a film of the resident fluid on the posts whose thickness grows with the resident fluid's capillary number Ca_w = Ca/M, t/r = 1.34 Ca_w^(2/3)/(1 + 3.35 Ca_w^(2/3)) (Aussillous & Quéré 2000; r the throat half-width), so a finger fills 1 − t/r of its channel. Where every channel already carries a finger, the breakthrough saturation falls with the rate as the films thicken; in a micromodel of many channels a faster invader also opens more of them, which can outweigh the films (the measured fill is the invading fraction of the pore space within half a pore size of the invader at breakthrough, `films` in each point's summary; docs/validation.md):\n\n");
         for r in vf {
             let ca_w = r.ca_measured / r.m;
             s.push_str(&format!(
-                "- log M {:+.1}, log Ca {:+.1}: Ca_w = {ca_w:.3}, film-law fill {:.2}, S_bt {:.3}\n",
+                "- log M {:+.1}, log Ca {:+.1}: Ca_w = {ca_w:.3}, fill measured {:.3}, film law {:.2}, S_bt {:.3}\n",
                 r.log_m,
                 r.log_ca,
-                film_law_fill(ca_w),
+                r.film_fill,
+                pfsph_analysis::observables::film_law_fill(ca_w),
                 r.saturation_breakthrough
             ));
         }
     }
     s.push_str("\nStatistical-model dimensions: viscous fingering ≈ 1.71 (DLA), capillary fingering ≈ 1.82 (IPT), stable 2 — box counting on domains of a few pores spans less than one decade and runs low (docs/analysis.md).\n");
     s
-}
-
-/// The fraction of a channel a long finger fills, 1 − t/r, with the thickness t of the film of
-/// resident fluid it leaves from the Aussillous & Quéré (2000) fit of the Taylor (1961) data,
-/// t/r = 1.34 Ca^(2/3)/(1 + 3.35 Ca^(2/3)) for the resident fluid's capillary number Ca (the
-/// Bretherton 1961 law 1.34 Ca^(2/3) at small Ca, a plateau t/r → 0.4 at large Ca).
-pub fn film_law_fill(ca_w: f64) -> f64 {
-    let c = ca_w.powf(2.0 / 3.0);
-    1.0 - 1.34 * c / (1.0 + 3.35 * c)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::film_law_fill;
-
-    /// Bretherton's limit at small Ca (t/r = 1.34 Ca^(2/3) = 0.01340 at Ca = 1e-3, less the
-    /// 3.35 % correction), the value at Ca = 0.1 (t/r = 0.16768) and the plateau 1 − 1.34/3.35.
-    #[test]
-    fn the_film_law_gives_bretherton_at_small_ca_and_the_taylor_plateau() {
-        assert!((film_law_fill(1e-3) - (1.0 - 0.0134 / 1.0335)).abs() < 1e-6);
-        assert!((film_law_fill(0.1) - 0.832_32).abs() < 1e-5);
-        assert!((film_law_fill(1e9) - 0.6).abs() < 1e-4);
-    }
 }

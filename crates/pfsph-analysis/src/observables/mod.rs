@@ -1,7 +1,8 @@
 //! Observables of a displacement pattern: saturation, breakthrough, front, fingers,
-//! interface.
+//! interface, wetting films.
 
 mod breakthrough;
+mod films;
 mod fingers;
 mod front;
 mod interface;
@@ -9,6 +10,7 @@ mod saturation;
 
 pub use breakthrough::{breakthrough, inlet_connected_invader};
 pub(crate) use breakthrough::{breakthrough_frame, inlet_connected_frame};
+pub use films::{FilmLayer, FilmStats, film_law_fill, films};
 pub(crate) use fingers::fingers_frame;
 pub use fingers::{FingerStats, finger_count};
 pub use front::{FrontStats, front};

@@ -155,6 +155,11 @@ pub fn render(r: &AnalysisReport) -> String {
     ));
     s.push_str(&format!("front width       {:.4e} m\n", r.front_width));
     s.push_str(&format!("fingers           {}\n", r.fingers));
+    if let (Some(fill), Some(t)) = (r.films.fill, r.films.thickness) {
+        s.push_str(&format!(
+            "wetting films     fill {fill:.3} near the invader, thickness {t:.3e} m (first layer at least half invading)\n"
+        ));
+    }
     s.push_str(&format!("regime            {:?}\n", r.regime));
     s
 }
