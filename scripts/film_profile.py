@@ -13,7 +13,9 @@ bins Δx wide. It prints, per bin, the fraction that is invading fluid, and two 
 
 - t_half (µm): the lower edge of the first bin at least half invading: on a lattice, the
   distance from the wall to the first invading layer, the film thickness;
-- fill: the invading fraction of all the fluid near the fingers.
+- fill: the invading fraction of all the fluid near the fingers;
+- reach: the share of the porous region's fluid near the fingers (saturation = reach ×
+  fill).
 
 The run's own analysis measures the same on its raster at breakthrough (`films` in
 summary.json, pfsph-analysis `observables::films`); this script does it on the particles
@@ -53,16 +55,17 @@ def film_stats(xy, kind, phase, dx, near_distance, x_range):
     1 solid, `phase` 1 for the invading fluid; the porous region is `x_range` (m); fluid
     within `near_distance` (m) of an invading particle counts.
 
-    Returns (rows, t_half, fill): rows (bin lower edge (m), count, invading fraction) for
+    Returns (rows, t_half, fill, reach): rows (bin lower edge (m), count, invading fraction) for
     bins of width Δx of the distance to the wall surface, t_half the lower edge of the first
     bin at least half invading (the film thickness on a lattice), fill the invading fraction
-    of all the fluid near the fingers."""
+    of all the fluid near the fingers, reach the share of the porous region's fluid that is
+    near them (saturation = reach × fill)."""
     solid = kind == 1
     fluid = kind == 0
     porous = fluid & (xy[:, 0] >= x_range[0]) & (xy[:, 0] <= x_range[1])
     inv = porous & (phase == 1)
     if not inv.any():
-        return [], float("nan"), float("nan")
+        return [], float("nan"), float("nan"), 0.0
     near = porous & (nearest(xy, xy[inv]) <= near_distance)
     # Distance to the wall surface, which lies Δx/2 outside the outermost solid particle.
     d = nearest(xy[near], xy[solid]) - 0.5 * dx
@@ -77,7 +80,7 @@ def film_stats(xy, kind, phase, dx, near_distance, x_range):
         rows.append((k * dx, int(sel.sum()), f))
         if np.isnan(t_half) and f >= 0.5:
             t_half = k * dx
-    return rows, t_half, float(is_inv.mean())
+    return rows, t_half, float(is_inv.mean()), float(near.sum() / porous.sum())
 
 
 def profile(run):
@@ -102,7 +105,7 @@ def profile(run):
     x0 = grid["origin"][0]
     x_range = (x0, x0 + grid["nx"] * grid["cell_size"])
     near = 0.5 * grid["pore_size"]
-    rows, t_half, fill = film_stats(xy, kind, phase, dx, near, x_range)
+    rows, t_half, fill, reach = film_stats(xy, kind, phase, dx, near, x_range)
     ca_w = ca / m
     law = aussillous_quere(ca_w) * 0.5 * throat
     return {
@@ -116,6 +119,7 @@ def profile(run):
         "rows": rows,
         "t_half_um": t_half * 1e6,
         "fill": fill,
+        "reach": reach,
         "law_um": law * 1e6,
         "law_fill_plane": 1.0 - 2.0 * law / throat,
     }
@@ -137,11 +141,12 @@ def self_test():
                 pts.append((x, y))
                 kind.append(1)
                 phase.append(2)
-    rows, t_half, fill = film_stats(
+    rows, t_half, fill, reach = film_stats(
         np.array(pts), np.array(kind), np.array(phase), dx, 6 * dx, (0.0, 40 * dx)
     )
     assert abs(t_half - 3 * dx) < 1e-12, (t_half, rows)
     assert abs(fill - 0.5) < 1e-12, fill
+    assert abs(reach - 1.0) < 1e-12, reach
     assert [round(r[2], 12) for r in rows] == [0.0, 0.0, 0.0, 1.0, 1.0, 1.0], rows
     # The law: Bretherton at small Ca, the Taylor plateau at large Ca.
     assert abs(aussillous_quere(1e-3) - 0.0134 / 1.0335) < 1e-6
@@ -157,7 +162,7 @@ def main(argv):
         print(__doc__.strip().splitlines()[2], file=sys.stderr)
         return 2
     print(
-        "run | Δx (µm) | Ca | M | Ca_w | t_half (µm) | fill | law t (µm) | law fill (plane channel)"
+        "run | Δx (µm) | Ca | M | Ca_w | t_half (µm) | fill | reach | law t (µm) | law fill (plane channel)"
     )
     for run in argv[1:]:
         try:
@@ -167,7 +172,7 @@ def main(argv):
             return 1
         print(
             f"{p['run']} | {p['dx_um']:.2f} | {p['ca']:.4g} | {p['m']:.4g} | {p['ca_w']:.4g} | "
-            f"{p['t_half_um']:.2f} | {p['fill']:.3f} | {p['law_um']:.2f} | {p['law_fill_plane']:.3f}"
+            f"{p['t_half_um']:.2f} | {p['fill']:.3f} | {p['reach']:.3f} | {p['law_um']:.2f} | {p['law_fill_plane']:.3f}"
         )
         for lo, n, f in p["rows"]:
             print(f"    d from {lo * 1e6:6.2f} µm  n = {n:5d}  invading {f:.3f}")

@@ -115,6 +115,9 @@ pub struct PointResult {
     /// Invading fraction of the pore space near the invader at breakthrough (1 − t/r for a
     /// finger with films of thickness t in a channel of half-width r), NaN if not measured.
     pub film_fill: f64,
+    /// Share of the pore space within half a pore size of the invader at breakthrough
+    /// (saturation = reach × fill), NaN if not measured.
+    pub film_reach: f64,
     /// Breakthrough time (s), NaN if not reached.
     pub breakthrough_time: f64,
     /// Reynolds number on the throat.
@@ -636,6 +639,7 @@ fn collect(
         front_width: num(&at["front_width"]),
         fingers: num(&at["fingers"]),
         film_fill: num(&at["films"]["fill"]),
+        film_reach: num(&at["films"]["reach"]),
         breakthrough_time: num(&d["breakthrough_time"]),
         reynolds: num(&d["reynolds"]),
         viscosity_factor: attempts.get(attempt).map_or(f64::NAN, |a| a.1),
@@ -654,11 +658,11 @@ fn collect(
 
 fn write_csv(path: &Path, results: &[PointResult]) -> Result<()> {
     let mut s = String::from(
-        "log_m,log_ca,m,ca,log_ca_measured,ca_measured,regime,saturation_breakthrough,fractal_dimension,trapped_fraction,front_width_m,fingers,film_fill,breakthrough_time_s,reynolds,viscosity_factor,attempts,steps,particles,wall_seconds,status\n",
+        "log_m,log_ca,m,ca,log_ca_measured,ca_measured,regime,saturation_breakthrough,fractal_dimension,trapped_fraction,front_width_m,fingers,film_fill,film_reach,breakthrough_time_s,reynolds,viscosity_factor,attempts,steps,particles,wall_seconds,status\n",
     );
     for r in results {
         s.push_str(&format!(
-            "{},{},{:e},{:e},{:.4},{:e},{},{:.4},{:.4},{:.4},{:e},{},{:.4},{:e},{:.3},{},{},{},{},{:.1},\"{}\"\n",
+            "{},{},{:e},{:e},{:.4},{:e},{},{:.4},{:.4},{:.4},{:e},{},{:.4},{:.4},{:e},{:.3},{},{},{},{},{:.1},\"{}\"\n",
             r.log_m,
             r.log_ca,
             r.m,
@@ -672,6 +676,7 @@ fn write_csv(path: &Path, results: &[PointResult]) -> Result<()> {
             r.front_width,
             r.fingers,
             r.film_fill,
+            r.film_reach,
             r.breakthrough_time,
             r.reynolds,
             r.viscosity_factor,

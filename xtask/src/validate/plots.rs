@@ -435,15 +435,16 @@ pub fn report(
                 .total_cmp(&b.log_m)
                 .then(a.log_ca.total_cmp(&b.log_ca))
         });
-        s.push_str("\nWetting films (why viscous fingering does not become compact at high rate on this domain): a finger leaves a film of the resident fluid on the posts whose thickness grows with the resident fluid's capillary number Ca_w = Ca/M, t/r = 1.34 Ca_w^(2/3)/(1 + 3.35 Ca_w^(2/3)) (Aussillous & Quéré 2000; r the throat half-width), so a finger fills 1 − t/r of its channel. Where every channel already carries a finger, the breakthrough saturation falls with the rate as the films thicken; in a micromodel of many channels a faster invader also opens more of them, which can outweigh the films (the measured fill is the invading fraction of the pore space within half a pore size of the invader at breakthrough, `films` in each point's summary; docs/validation.md):\n\n");
+        s.push_str("\nWetting films (why viscous fingering does not become compact at high rate on this domain): a finger leaves a film of the resident fluid on the posts whose thickness grows with the resident fluid's capillary number Ca_w = Ca/M, t/r = 1.34 Ca_w^(2/3)/(1 + 3.35 Ca_w^(2/3)) (Aussillous & Quéré 2000; r the throat half-width), so a finger fills 1 − t/r of its channel. Where every channel already carries a finger, the breakthrough saturation falls with the rate as the films thicken; in a micromodel of many channels a faster invader also opens more of them, which can outweigh the films (the measured fill is the invading fraction of the pore space within half a pore size of the invader at breakthrough, `films` in each point's summary; the reach is the share of the pore space within that distance of it, and S_bt = reach × fill: a faster invader can reach more of the pore space and still hold less of it; docs/validation.md):\n\n");
         for r in vf {
             let ca_w = r.ca_measured / r.m;
             s.push_str(&format!(
-                "- log M {:+.1}, log Ca {:+.1}: Ca_w = {ca_w:.3}, fill measured {:.3}, film law {:.2}, S_bt {:.3}\n",
+                "- log M {:+.1}, log Ca {:+.1}: Ca_w = {ca_w:.3}, fill measured {:.3}, film law {:.2}, reach {:.3}, S_bt {:.3}\n",
                 r.log_m,
                 r.log_ca,
                 r.film_fill,
                 pfsph_analysis::observables::film_law_fill(ca_w),
+                r.film_reach,
                 r.saturation_breakthrough
             ));
         }

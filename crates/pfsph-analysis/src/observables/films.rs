@@ -10,7 +10,9 @@
 //! distance to the nearest solid cell centre less half a cell (exact distance transform,
 //! [`crate::morphology::distance_transform`]). The **film thickness** is the inner edge of
 //! the first layer at least half invading; the **fill** is the invading fraction of all the
-//! pore cells near the invader.
+//! pore cells near the invader, and the **reach** the share of all pore cells that are near
+//! the invader, so that the saturation is reach × fill: a pattern can reach more of the
+//! pore space and still hold less of it, when its films thicken.
 //!
 //! For a long finger in a plane channel of half-width r that leaves films of thickness t on
 //! both walls, fill = 1 − t/r. The film law for a finger pushed through a channel full of
@@ -47,6 +49,10 @@ pub struct FilmStats {
     pub thickness: Option<f64>,
     /// Invading fraction of the pore cells near the invader.
     pub fill: Option<f64>,
+    /// Reach: the pore cells near the invader / all pore cells, how much of the pore space
+    /// the invader has come within half a pore size of (saturation = reach × fill).
+    #[serde(default)]
+    pub reach: Option<f64>,
 }
 
 /// Film statistics of a grid (see the module documentation).
@@ -84,6 +90,8 @@ pub fn films(grid: &LabelledGrid) -> FilmStats {
     }
     let (near, near_inv) = counts.iter().fold((0, 0), |(n, i), &(a, b)| (n + a, i + b));
     stats.fill = (near > 0).then(|| near_inv as f64 / near as f64);
+    let pores = solid.iter().filter(|&&x| !x).count();
+    stats.reach = (pores > 0).then(|| near as f64 / pores as f64);
     for (k, &(n, inv)) in counts.iter().enumerate() {
         if n == 0 {
             continue;
@@ -148,6 +156,7 @@ mod tests {
         let f: Vec<f64> = s.layers.iter().map(|l| l.invading_fraction).collect();
         assert_eq!(f, vec![0.0, 0.0, 0.0, 1.0, 1.0, 1.0]);
         assert!(s.layers.iter().all(|l| l.cells == 80));
+        assert_eq!(s.reach, Some(1.0));
     }
 
     /// A finger that fills its channel leaves no film; no invader, no layers.
@@ -179,6 +188,7 @@ mod tests {
         let s = films(&g);
         assert_eq!(s.fill, Some(0.5));
         assert_eq!(s.thickness, Some(6.0e-6));
+        assert_eq!(s.reach, Some(0.5), "one of the two equal channels");
     }
 
     /// Bretherton's limit at small Ca (t/r = 1.34 Ca^(2/3) = 0.0134 at Ca = 1e-3, less the
