@@ -6,10 +6,11 @@ Usage: python3 scripts/film_profile.py RUN_DIR [RUN_DIR ...]   (needs numpy)
 
 For each run directory (a `pfsph run` output with `final.csv`, `scene.toml` and
 `summary.json`), over the fluid particles of the porous region (the region the run's own
-analysis rasterised), it takes those near a finger (within half that analysis's pore size
-2A/P of an invading particle: for a slit of width w, 2A/P = w) and bins them by their distance to the nearest solid particle,
-less Δx/2 (the wall surface lies half a spacing outside the outermost solid particle), in
-bins Δx wide. It prints, per bin, the fraction that is invading fluid, and two numbers:
+analysis rasterised), it takes those near a finger (within half that analysis's pore
+size 2A/P of an invading particle; for a slit of width w, 2A/P = w) and bins them by their
+distance to the nearest solid particle, less Δx/2 (the wall surface lies half a spacing
+outside the outermost solid particle), in bins Δx wide. It prints, per bin, the fraction
+that is invading fluid, and three numbers:
 
 - t_half (µm): the lower edge of the first bin at least half invading: on a lattice, the
   distance from the wall to the first invading layer, the film thickness;
@@ -127,7 +128,7 @@ def profile(run):
 
 def self_test():
     """A plane channel 12 Δx wide between solid walls, the middle 6 rows invading: the film is
-    3 Δx thick on each side, so t_half = 3 Δx and fill = 1 − t/r = 0.5."""
+    3 Δx thick on each side, so t_half = 3 Δx, fill = 1 − t/r = 0.5 and reach = 1."""
     dx = 1e-6
     pts, kind, phase = [], [], []
     for i in range(40):

@@ -88,10 +88,10 @@ pub fn films(grid: &LabelledGrid) -> FilmStats {
         counts[layer].0 += 1;
         counts[layer].1 += usize::from(invading[k]);
     }
-    let (near, near_inv) = counts.iter().fold((0, 0), |(n, i), &(a, b)| (n + a, i + b));
-    stats.fill = (near > 0).then(|| near_inv as f64 / near as f64);
-    let pores = solid.iter().filter(|&&x| !x).count();
-    stats.reach = (pores > 0).then(|| near as f64 / pores as f64);
+    let (n_near, n_near_inv) = counts.iter().fold((0, 0), |(n, i), &(a, b)| (n + a, i + b));
+    stats.fill = (n_near > 0).then(|| n_near_inv as f64 / n_near as f64);
+    let n_pore = solid.iter().filter(|&&x| !x).count();
+    stats.reach = (n_pore > 0).then(|| n_near as f64 / n_pore as f64);
     for (k, &(n, inv)) in counts.iter().enumerate() {
         if n == 0 {
             continue;
