@@ -164,25 +164,34 @@ fn parse_list(key: &str, list: &str) -> Result<Vec<f64>> {
         .collect()
 }
 
-/// The target Reynolds number of `--reynolds`: finite, in (0, 100].
-fn parse_reynolds(s: &str) -> Result<f64> {
+/// The value `s` of option `key` as a finite number that satisfies `ok`; `expected` names it.
+fn checked_number(key: &str, s: &str, ok: impl Fn(f64) -> bool, expected: &str) -> Result<f64> {
     s.trim()
         .parse::<f64>()
         .ok()
-        .filter(|r| r.is_finite() && *r > 0.0 && *r <= 100.0)
-        .with_context(|| format!("--reynolds `{s}`: expected a Reynolds number in (0, 100]"))
+        .filter(|&v| v.is_finite() && ok(v))
+        .with_context(|| format!("{key} `{s}`: expected {expected}"))
+}
+
+/// The target Reynolds number of `--reynolds`: finite, in (0, 100].
+fn parse_reynolds(s: &str) -> Result<f64> {
+    checked_number(
+        "--reynolds",
+        s,
+        |r| r > 0.0 && r <= 100.0,
+        "a Reynolds number in (0, 100]",
+    )
 }
 
 /// The particle spacing of `--dx` (m): finite, positive, and at most half the throat (a
 /// throat needs two particles across to be open at all).
 fn parse_dx(s: &str, throat: f64) -> Result<f64> {
-    s.trim()
-        .parse::<f64>()
-        .ok()
-        .filter(|dx| dx.is_finite() && *dx > 0.0 && *dx <= 0.5 * throat)
-        .with_context(|| {
-            format!("--dx `{s}`: expected a particle spacing in metres, > 0 and ≤ half the throat ({throat:e} m)")
-        })
+    checked_number(
+        "--dx",
+        s,
+        |dx| dx > 0.0 && dx <= 0.5 * throat,
+        &format!("a particle spacing in metres, > 0 and ≤ half the throat ({throat:e} m)"),
+    )
 }
 
 /// The value of option `key` as a whole number ≥ `min`, if given; `expected` names it.
