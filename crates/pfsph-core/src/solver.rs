@@ -338,9 +338,10 @@ impl<const D: usize> Solver<D> {
 
     /// Relaxation of the initial particle arrangement by particle shifting
     /// ([`crate::physics::particle_shifting`]): `iterations` geometric steps that move fluid
-    /// particles down the gradient of the particle concentration (β = 0.25, at most 0.05 Δx
-    /// per iteration), so that particles sampled off the lattice near curved walls settle to
-    /// a uniform number density before t = 0. Velocities stay zero; time and step count are
+    /// particles down the gradient of the particle concentration (δr = −∇C/λ̂, the step that
+    /// removes the stiffest lattice mode in one iteration, at most 0.05 Δx per iteration), so
+    /// that particles sampled off the lattice near curved walls settle to a uniform number
+    /// density before t = 0. Velocities stay zero; time and step count are
     /// untouched. Returns the largest |n/n₀ − 1| left.
     pub fn relax(&mut self, iterations: u64) -> Result<f64, CoreError> {
         match self.cfg.kernel {
@@ -356,6 +357,8 @@ impl<const D: usize> Solver<D> {
 
     fn relax_with<K: Kernel<D>>(&mut self, kernel: K, iterations: u64) -> Result<f64, CoreError> {
         let max_shift = 0.05 * self.cfg.dx;
+        let step = crate::physics::particle_shifting::RELAXATION_FACTOR
+            / crate::physics::particle_shifting::stiffest_mode(&kernel, self.cfg.dx);
         let mut shift: Vec<Vector<D>> = Vec::new();
         for _ in 0..iterations {
             // Neighbours and 1/n over owned particles and ghosts, as in a step.
@@ -406,7 +409,7 @@ impl<const D: usize> Solver<D> {
                 &self.inv_n,
                 &p.kind,
                 &self.list,
-                0.25,
+                step,
                 max_shift,
                 &mut shift,
             );
