@@ -338,10 +338,10 @@ impl<const D: usize> Solver<D> {
 
     /// Relaxation of the initial particle arrangement by particle shifting
     /// ([`crate::physics::particle_shifting`]): `iterations` geometric steps that move fluid
-    /// particles down the gradient of the particle concentration (δr = −∇C/λ̂, the step that
-    /// removes the stiffest lattice mode in one iteration, at most 0.05 Δx per iteration), so
-    /// that particles sampled off the lattice near curved walls settle to a uniform number
-    /// density before t = 0. Velocities stay zero; time and step count are
+    /// particles down the gradient of the particle concentration (δr = −1.5 ∇C/λ̂, 1.5 times
+    /// the step that removes the stiffest lattice mode in one iteration, at most 0.05 Δx per
+    /// iteration), so that particles sampled off the lattice near curved walls settle to a
+    /// uniform number density before t = 0. Velocities stay zero; time and step count are
     /// untouched. Returns the largest |n/n₀ − 1| left.
     pub fn relax(&mut self, iterations: u64) -> Result<f64, CoreError> {
         match self.cfg.kernel {
