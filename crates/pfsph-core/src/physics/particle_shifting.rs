@@ -57,7 +57,7 @@ pub fn stiffest_mode<K: Kernel<D>, const D: usize>(kernel: &K, dx: f64) -> f64 {
     let m = (h / dx).ceil() as i64 + 1;
     let side = (2 * m + 1) as usize;
     let eps = 1e-6 * h;
-    let mut n0 = 0.0;
+    let n0 = super::number_density::lattice_number_density(kernel, dx);
     // (offset, ∇²W) for every lattice neighbour inside the support.
     let mut offsets: Vec<([f64; D], f64)> = Vec::new();
     for lin in 0..side.pow(D as u32) {
@@ -68,7 +68,6 @@ pub fn stiffest_mode<K: Kernel<D>, const D: usize>(kernel: &K, dx: f64) -> f64 {
             rest /= side;
         }
         let d = r.iter().map(|c| c * c).sum::<f64>().sqrt();
-        n0 += kernel.w(d);
         if d > 0.0 && d < h {
             let w2 = (kernel.dw_dr(d + eps) - kernel.dw_dr(d - eps)) / (2.0 * eps);
             let lap = w2 + (D as f64 - 1.0) * kernel.dw_dr(d) / d;
