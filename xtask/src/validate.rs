@@ -1,4 +1,4 @@
-//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--reynolds R] [--dx X] [--plan]`:
+//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--reynolds R] [--dx X] [--shifting A] [--plan]`:
 //! the drainage phase diagram.
 //!
 //! Every point of a (log M, log Ca) grid is a drainage run of `configs/drainage.toml` (quick
@@ -20,8 +20,10 @@
 //! same micromodel; `--rows N` widens the micromodel to N whole posts across (N + 1
 //! channels); `--reynolds R` replaces the tier's target Reynolds number (the viscosities
 //! scale as 1/√R where the Reynolds bound sets them); `--dx X` replaces the particle spacing
-//! (m), for a resolution study of the same micromodel. A point the density guard stops is rerun with both viscosities doubled
-//! ([`Tier::retries`]); the report marks it.
+//! (m), for a resolution study of the same micromodel; `--shifting A` runs every point with
+//! particle shifting during the run (`[shifting] coefficient = A`, Lind et al. 2012). A point
+//! the density guard stops is rerun ([`Tier::retries`]): first at the same viscosities with
+//! shifting ([`RETRY_SHIFTING`]), then with both viscosities doubled; the report marks it.
 
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
@@ -51,13 +53,63 @@ pub struct Tier {
     /// density excursion at M = 10, Oh = 0.025 runs), so the viscosities are raised to it and
     /// the Reynolds number falls below the target there.
     pub ohnesorge_min: f64,
-    /// How many times a point whose run stopped on the density guard is rerun with both
-    /// viscosities doubled (Ca and M kept; the Reynolds number falls 4-fold, the steps
-    /// double). Measured (docs/validation.md): on the third disorder seed the lightly damped
-    /// water behind the last posts grows a velocity noise of 15-20 × the injection velocity
-    /// and stops 5 of 12 quick points, at particle-scale acoustic Reynolds numbers
-    /// ρch/μ_w = 690-1410; with the viscosities doubled they run.
+    /// How many times a point whose run stopped on the density guard is rerun (the ladder
+    /// of [`attempt_plan`]): first at the same viscosities with particle shifting during the
+    /// run, then with both viscosities doubled (Ca and M kept; the Reynolds number falls
+    /// 4-fold, the steps double). Measured (docs/validation.md): on the third disorder seed
+    /// the lightly damped water behind the last posts grows a velocity noise of 15-20 × the
+    /// injection velocity and stops 5 of 12 quick points, at particle-scale acoustic Reynolds
+    /// numbers ρch/μ_w = 690-1410; with the viscosities doubled they run, and with shifting
+    /// at the same viscosities (docs/stability.md, "Particle shifting during the run").
     pub retries: u32,
+    /// Shifting coefficient A of every point's first attempt (0: none; `--shifting A`).
+    pub shifting: f64,
+}
+
+/// Shifting coefficient of a retry when the first attempt had none.
+pub const RETRY_SHIFTING: f64 = 1.0;
+
+/// The (viscosity factor, shifting coefficient) of each attempt of a point: the first at
+/// ×1 with `shifting`; if that is 0, a retry at ×1 with [`RETRY_SHIFTING`]; then ×2, ×4, …
+/// with shifting; `retries + 1` attempts in all.
+fn attempt_plan(retries: u32, shifting: f64) -> Vec<(f64, f64)> {
+    let mut plan = vec![(1.0, shifting)];
+    let a = if shifting > 0.0 {
+        shifting
+    } else {
+        plan.push((1.0, RETRY_SHIFTING));
+        RETRY_SHIFTING
+    };
+    let mut f = 2.0;
+    while plan.len() <= retries as usize {
+        plan.push((f, a));
+        f *= 2.0;
+    }
+    plan.truncate(retries as usize + 1);
+    plan
+}
+
+/// One attempt at a point.
+#[derive(Debug, Clone)]
+pub struct Attempt {
+    /// Its scene (TOML text).
+    pub scene: String,
+    /// Factor on both viscosities.
+    pub viscosity: f64,
+    /// Shifting coefficient A (0: none).
+    pub shifting: f64,
+}
+
+impl Attempt {
+    /// Folder a failed attempt is kept in: `run_failed_mu<factor>`, with `_shift<A>` if
+    /// it shifted.
+    fn failed_dir(&self) -> String {
+        if self.shifting > 0.0 {
+            format!("run_failed_mu{}_shift{}", self.viscosity, self.shifting)
+        } else {
+            format!("run_failed_mu{}", self.viscosity)
+        }
+    }
 }
 
 fn quick() -> Tier {
@@ -69,6 +121,7 @@ fn quick() -> Tier {
         reynolds: 5.0,
         ohnesorge_min: 0.025,
         retries: 2,
+        shifting: 0.0,
     }
 }
 
@@ -81,6 +134,7 @@ fn full() -> Tier {
         reynolds: 2.0,
         ohnesorge_min: 0.025,
         retries: 2,
+        shifting: 0.0,
     }
 }
 
@@ -125,11 +179,13 @@ pub struct PointResult {
     pub breakthrough_time: f64,
     /// Reynolds number on the throat.
     pub reynolds: f64,
-    /// Factor on both viscosities of the attempt reported: 1, or 2^k after k retries.
+    /// Factor on both viscosities of the attempt reported: 1, 2, 4, ….
     pub viscosity_factor: f64,
+    /// Shifting coefficient A of the attempt reported (0: no shifting during the run).
+    pub shifting: f64,
     /// Runs it took: 1, or more where the density guard stopped an attempt and the point was
-    /// rerun with both viscosities doubled (the failed attempts are kept in
-    /// `points/<name>/run_failed_mu<factor>/`).
+    /// rerun by the ladder of `attempt_plan` (the failed attempts are kept in
+    /// `points/<name>/run_failed_mu<factor>[_shift<A>]/`).
     pub attempts: u32,
     /// Steps taken.
     pub steps: u64,
@@ -210,21 +266,30 @@ fn whole_number(args: &[String], key: &str, min: u32, expected: &str) -> Result<
         .transpose()
 }
 
-/// The scenes of a point's attempts, each with its viscosity factor f = 2^k (k = 0 ..=
-/// `tier.retries`), and the first attempt's cost. Viscosities × f: μ ∝ 1/√Re on the
-/// Reynolds bound, ∝ Oh on the floor, so attempt k runs at Re/f² and Oh_min·f.
+/// The scenes of a point's attempts (the ladder of [`attempt_plan`]) and the first
+/// attempt's cost. Viscosities × f: μ ∝ 1/√Re on the Reynolds bound, ∝ Oh on the floor, so
+/// an attempt at f runs at Re/f² and Oh_min·f; a shifting coefficient A > 0 adds
+/// `[shifting] coefficient = A`.
 fn attempt_scenes(
     template: &toml::Table,
     tier: &Tier,
     log_m: f64,
     log_ca: f64,
-) -> Result<(Vec<(String, f64)>, f64)> {
+) -> Result<(Vec<Attempt>, f64)> {
     let mut attempts = Vec::new();
     let mut cost = 0.0;
-    for k in 0..=tier.retries {
-        let f = 2f64.powi(k as i32);
+    for (k, (f, a)) in attempt_plan(tier.retries, tier.shifting)
+        .into_iter()
+        .enumerate()
+    {
+        let mut t = template.clone();
+        if a > 0.0 {
+            let mut table = toml::Table::new();
+            table.insert("coefficient".into(), toml::Value::Float(a));
+            t.insert("shifting".into(), toml::Value::Table(table));
+        }
         let (scene, c) = point_scene(
-            template,
+            &t,
             log_m,
             log_ca,
             tier.reynolds / (f * f),
@@ -233,7 +298,11 @@ fn attempt_scenes(
         if k == 0 {
             cost = c;
         }
-        attempts.push((scene, f));
+        attempts.push(Attempt {
+            scene,
+            viscosity: f,
+            shifting: a,
+        });
     }
     Ok((attempts, cost))
 }
@@ -254,6 +323,15 @@ pub fn run(args: &[String]) -> Result<()> {
     // `--reynolds R`: another target Reynolds number on the throat (a study of inertia).
     if let Some(r) = arg_value(args, "--reynolds") {
         tier.reynolds = parse_reynolds(r)?;
+    }
+    // `--shifting A`: particle shifting during the run at every point.
+    if let Some(a) = arg_value(args, "--shifting") {
+        tier.shifting = checked_number(
+            "--shifting",
+            a,
+            |a| (0.0..=10.0).contains(&a),
+            "a shifting coefficient in [0, 10]",
+        )?;
     }
     let seed = whole_number(args, "--seed", 0, "a non-negative integer")?;
     let out = arg_value(args, "--out")
@@ -285,11 +363,12 @@ pub fn run(args: &[String]) -> Result<()> {
                 "--rows",
                 "--reynolds",
                 "--dx",
+                "--shifting",
             ]
             .contains(&a.as_str())
         {
             bail!(
-                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --dx X, --plan"
+                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --dx X, --shifting A, --plan"
             );
         }
     }
@@ -540,14 +619,14 @@ fn point_scene(
 }
 
 /// Run one point: the first attempt's scene, and, while the run stops on the density guard,
-/// the next attempt's (viscosities doubled). A failed attempt's folder is kept as
-/// `run_failed_mu<factor>`. A point whose `scene.toml` is one of the attempts' and whose run
+/// the next attempt's. A failed attempt's folder is kept as
+/// `run_failed_mu<factor>[_shift<A>]`. A point whose `scene.toml` is one of the attempts' and whose run
 /// completed is skipped (resume).
 fn run_point(
     pfsph: &Path,
     out: &Path,
     name: &str,
-    attempts: &[(String, f64)],
+    attempts: &[Attempt],
     threads: usize,
 ) -> Result<()> {
     let dir = out.join("points").join(name);
@@ -557,15 +636,15 @@ fn run_point(
     if let (Ok(old), Ok(summary)) = (
         std::fs::read_to_string(&scene_path),
         std::fs::read_to_string(run_dir.join("summary.json")),
-    ) && attempts.iter().any(|(scene, _)| *scene == old)
+    ) && attempts.iter().any(|a| a.scene == old)
         && summary.contains("\"status\": \"completed\"")
     {
         eprintln!("xtask validate: {name}: already done, skipped");
         return Ok(());
     }
-    for (k, (scene, factor)) in attempts.iter().enumerate() {
+    for (k, attempt) in attempts.iter().enumerate() {
         if k > 0 {
-            let kept = dir.join(format!("run_failed_mu{}", attempts[k - 1].1));
+            let kept = dir.join(attempts[k - 1].failed_dir());
             if kept.exists() {
                 std::fs::remove_dir_all(&kept)
                     .with_context(|| format!("removing {}", kept.display()))?;
@@ -573,12 +652,15 @@ fn run_point(
             std::fs::rename(&run_dir, &kept)
                 .with_context(|| format!("keeping the failed attempt as {}", kept.display()))?;
             eprintln!(
-                "xtask validate: {name}: the density guard stopped the run with viscosities × {}; rerunning with × {factor} (Ca and M kept; failed attempt kept in {})",
-                attempts[k - 1].1,
+                "xtask validate: {name}: the density guard stopped the run with viscosities × {} and shifting A = {}; rerunning with × {} and A = {} (Ca and M kept; failed attempt kept in {})",
+                attempts[k - 1].viscosity,
+                attempts[k - 1].shifting,
+                attempt.viscosity,
+                attempt.shifting,
                 kept.display()
             );
         }
-        std::fs::write(&scene_path, scene)?;
+        std::fs::write(&scene_path, &attempt.scene)?;
         let t0 = Instant::now();
         let status = Command::new(pfsph)
             .arg("--threads")
@@ -620,11 +702,11 @@ fn collect(
     name: &str,
     log_m: f64,
     log_ca: f64,
-    attempts: &[(String, f64)],
+    attempts: &[Attempt],
 ) -> Result<PointResult> {
     let point_dir = out.join("points").join(name);
     let scene = std::fs::read_to_string(point_dir.join("scene.toml")).unwrap_or_default();
-    let attempt = attempts.iter().position(|(s, _)| *s == scene).unwrap_or(0);
+    let attempt = attempts.iter().position(|a| a.scene == scene).unwrap_or(0);
     let dir = point_dir.join("run");
     let text = std::fs::read_to_string(dir.join("summary.json")).unwrap_or_default();
     let s: serde_json::Value = serde_json::from_str(&text).unwrap_or(serde_json::Value::Null);
@@ -675,7 +757,8 @@ fn collect(
         film_reach: num(&at["films"]["reach"]),
         breakthrough_time: num(&d["breakthrough_time"]),
         reynolds: num(&d["reynolds"]),
-        viscosity_factor: attempts.get(attempt).map_or(f64::NAN, |a| a.1),
+        viscosity_factor: attempts.get(attempt).map_or(f64::NAN, |a| a.viscosity),
+        shifting: attempts.get(attempt).map_or(f64::NAN, |a| a.shifting),
         attempts: attempt as u32 + 1,
         steps: s["steps"].as_u64().unwrap_or(0),
         particles: ["fluid", "solid", "buffer"]
@@ -691,11 +774,11 @@ fn collect(
 
 fn write_csv(path: &Path, results: &[PointResult]) -> Result<()> {
     let mut s = String::from(
-        "log_m,log_ca,m,ca,log_ca_measured,ca_measured,regime,saturation_breakthrough,fractal_dimension,trapped_fraction,front_width_m,fingers,film_fill,film_reach,breakthrough_time_s,reynolds,viscosity_factor,attempts,steps,particles,wall_seconds,status\n",
+        "log_m,log_ca,m,ca,log_ca_measured,ca_measured,regime,saturation_breakthrough,fractal_dimension,trapped_fraction,front_width_m,fingers,film_fill,film_reach,breakthrough_time_s,reynolds,viscosity_factor,shifting,attempts,steps,particles,wall_seconds,status\n",
     );
     for r in results {
         s.push_str(&format!(
-            "{},{},{:e},{:e},{:.4},{:e},{},{:.4},{:.4},{:.4},{:e},{},{:.4},{:.4},{:e},{:.3},{},{},{},{},{:.1},\"{}\"\n",
+            "{},{},{:e},{:e},{:.4},{:e},{},{:.4},{:.4},{:.4},{:e},{},{:.4},{:.4},{:e},{:.3},{},{},{},{},{},{:.1},\"{}\"\n",
             r.log_m,
             r.log_ca,
             r.m,
@@ -713,6 +796,7 @@ fn write_csv(path: &Path, results: &[PointResult]) -> Result<()> {
             r.breakthrough_time,
             r.reynolds,
             r.viscosity_factor,
+            r.shifting,
             r.attempts,
             r.steps,
             r.particles,
@@ -743,18 +827,46 @@ mod tests {
         )
     }
 
-    /// The retry's scene doubles both viscosities and keeps Ca and M, both where the Reynolds
-    /// bound sets the viscosity (M = 10, Ca = 0.1: μ_n = √(ρ Ca σ w M/Re) = 8.944e-3 Pa·s)
-    /// and where the Ohnesorge floor does (M = 10, Ca = 10^-2.5: μ_w = 0.025 √(ρσh) =
-    /// 5.0e-4 Pa·s).
+    fn shifting_of(scene: &str) -> Option<f64> {
+        let t: toml::Table = toml::from_str(scene).unwrap();
+        t.get("shifting")
+            .map(|s| s["coefficient"].as_float().unwrap())
+    }
+
+    /// The retry ladder: the first retry keeps the viscosities and adds shifting, the second
+    /// doubles both viscosities and keeps Ca and M, both where the Reynolds bound sets the
+    /// viscosity (M = 10, Ca = 0.1: μ_n = √(ρ Ca σ w M/Re) = 8.944e-3 Pa·s) and where the
+    /// Ohnesorge floor does (M = 10, Ca = 10^-2.5: μ_w = 0.025 √(ρσh) = 5.0e-4 Pa·s).
     #[test]
-    fn a_retry_doubles_both_viscosities_and_keeps_ca_and_m() {
+    fn a_retry_shifts_then_doubles_both_viscosities_and_keeps_ca_and_m() {
+        assert_eq!(
+            attempt_plan(2, 0.0),
+            vec![(1.0, 0.0), (1.0, 1.0), (2.0, 1.0)]
+        );
+        assert_eq!(
+            attempt_plan(2, 0.5),
+            vec![(1.0, 0.5), (2.0, 0.5), (4.0, 0.5)]
+        );
+        assert_eq!(attempt_plan(0, 0.0), vec![(1.0, 0.0)]);
         let t = template();
         let tier = quick();
         for (log_ca, mu_w) in [(-1.0, 8.944_271_9e-4), (-2.5, 5.0e-4)] {
             let (attempts, _) = attempt_scenes(&t, &tier, 1.0, log_ca).unwrap();
-            assert_eq!(attempts[1].1, 2.0);
-            let (a, b) = (viscosity_of(&attempts[0].0), viscosity_of(&attempts[1].0));
+            assert_eq!(attempts.len(), 3);
+            assert_eq!(shifting_of(&attempts[0].scene), None);
+            assert_eq!(shifting_of(&attempts[1].scene), Some(RETRY_SHIFTING));
+            assert_eq!(shifting_of(&attempts[2].scene), Some(RETRY_SHIFTING));
+            assert_eq!(
+                viscosity_of(&attempts[0].scene),
+                viscosity_of(&attempts[1].scene)
+            );
+            assert_eq!(attempts[0].failed_dir(), "run_failed_mu1");
+            assert_eq!(attempts[1].failed_dir(), "run_failed_mu1_shift1");
+            assert_eq!(attempts[2].viscosity, 2.0);
+            let (a, b) = (
+                viscosity_of(&attempts[0].scene),
+                viscosity_of(&attempts[2].scene),
+            );
             assert!(
                 (a.0 - mu_w).abs() < 1e-7 * mu_w,
                 "μ_w {} against {mu_w}",
@@ -807,7 +919,7 @@ mod tests {
         let (base, _) = attempt_scenes(&t, &tier, 1.0, -1.0).unwrap();
         tier.reynolds /= 16.0;
         let (low, _) = attempt_scenes(&t, &tier, 1.0, -1.0).unwrap();
-        let (a, b) = (viscosity_of(&base[0].0), viscosity_of(&low[0].0));
+        let (a, b) = (viscosity_of(&base[0].scene), viscosity_of(&low[0].scene));
         assert!((a.0 - 8.944_271_9e-4).abs() < 1e-10, "{a:?}");
         assert!((b.0 - 4.0 * a.0).abs() < 1e-12 * b.0, "{b:?} against {a:?}");
         assert_eq!((a.1, a.2), (b.1, b.2));

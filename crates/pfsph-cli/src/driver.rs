@@ -61,6 +61,8 @@ pub struct TimerSummary {
     pub integration: f64,
     /// Boundary hooks.
     pub boundaries: f64,
+    /// Particle shifting during the run.
+    pub shifting: f64,
     /// Output and checks.
     pub output: f64,
 }
@@ -807,6 +809,7 @@ fn run_dim<const D: usize>(loaded: &LoadedScene, opts: &RunOptions) -> Result<Su
             forces: secs(tm.forces, timers0.forces),
             integration: secs(tm.integration, timers0.integration),
             boundaries: secs(tm.boundaries, timers0.boundaries),
+            shifting: secs(tm.shifting, timers0.shifting),
             output: output_time.as_secs_f64(),
         },
         validation,

@@ -722,6 +722,7 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
         } else {
             0
         });
+    cfg.shifting = s.shifting.coefficient;
     // Prescribed-flux inlet and outlet.
     let mut hooks = SceneHooks::<D>::new();
     let mut flow = None;

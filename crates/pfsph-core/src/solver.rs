@@ -70,6 +70,11 @@ pub struct GuardConfig {
     pub max_kinetic_energy: f64,
 }
 
+/// Largest accepted [`SolverConfig::shifting`] coefficient. (Whatever A, the shift of a
+/// particle is capped at the step 1/λ̂ that removes the stiffest lattice mode, so the
+/// shifting alone can never amplify a mode.)
+pub const MAX_SHIFTING: f64 = 10.0;
+
 /// Steps between two checks of [`GuardConfig::max_kinetic_energy`].
 pub const ENERGY_CHECK_EVERY: u64 = 10;
 
@@ -114,6 +119,10 @@ pub struct SolverConfig<const D: usize> {
     /// Particle-shifting relaxation iterations run by [`Solver::new`] before t = 0 (see
     /// [`Solver::relax`]).
     pub relaxation_steps: u64,
+    /// Particle shifting during the run (Lind et al. 2012): the coefficient A of
+    /// δr_i = −A h |v_i| Δt ∇C_i, applied after every step's forces
+    /// ([`crate::physics::particle_shifting::run_shifts`]); 0 (the default) turns it off.
+    pub shifting: f64,
 }
 
 impl<const D: usize> SolverConfig<D> {
@@ -132,6 +141,7 @@ impl<const D: usize> SolverConfig<D> {
             backup_every: 100,
             rest_number_density: None,
             relaxation_steps: 0,
+            shifting: 0.0,
         }
     }
 }
@@ -197,12 +207,19 @@ pub struct Timers {
     pub integration: Duration,
     /// Boundary hooks.
     pub boundaries: Duration,
+    /// Particle shifting during the run ([`SolverConfig::shifting`]).
+    pub shifting: Duration,
 }
 
 impl Timers {
     /// Total.
     pub fn total(&self) -> Duration {
-        self.neighbour_search + self.density + self.forces + self.integration + self.boundaries
+        self.neighbour_search
+            + self.density
+            + self.forces
+            + self.integration
+            + self.boundaries
+            + self.shifting
     }
 }
 
@@ -286,6 +303,14 @@ pub struct Solver<const D: usize> {
     last: StepInfo,
     force_stats: ForceStats,
     density_stats: (f64, usize),
+    /// Shift of every owned particle computed by the last pass with `shift_dt > 0`.
+    shift: Vec<Vector<D>>,
+    /// Packed inputs of the shift pass (owned particles and ghosts).
+    shift_points: Vec<crate::physics::particle_shifting::ShiftPoint<D>>,
+    /// Δt of the step whose forces are being computed (0: no shift to compute).
+    shift_dt: f64,
+    /// 1/λ̂ of [`crate::physics::particle_shifting::stiffest_mode`] (m²; 0: not computed yet).
+    shift_cap: f64,
 }
 
 impl<const D: usize> std::fmt::Debug for Solver<D> {
@@ -457,6 +482,13 @@ impl<const D: usize> Solver<D> {
                 "a positive bound on |n/n0 - 1|",
             ));
         }
+        if !(cfg.shifting.is_finite() && (0.0..=MAX_SHIFTING).contains(&cfg.shifting)) {
+            return Err(invalid(
+                "shifting",
+                cfg.shifting,
+                &format!("a shifting coefficient in [0, {MAX_SHIFTING}]"),
+            ));
+        }
         if cfg.guards.max_mach.is_nan() || cfg.guards.max_mach <= 0.0 {
             return Err(invalid(
                 "guards.max_mach",
@@ -578,6 +610,10 @@ impl<const D: usize> Solver<D> {
             last: StepInfo::default(),
             force_stats: ForceStats::default(),
             density_stats: (0.0, 0),
+            shift: Vec::new(),
+            shift_points: Vec::new(),
+            shift_dt: 0.0,
+            shift_cap: 0.0,
             cfg,
         })
     }
@@ -630,6 +666,20 @@ impl<const D: usize> Solver<D> {
     /// Rest number density n₀ (m^-D).
     pub fn rest_number_density(&self) -> f64 {
         self.n0
+    }
+
+    /// Turn particle shifting during the run on (coefficient `a` of
+    /// [`SolverConfig::shifting`], in [0, [`MAX_SHIFTING`]]) or off (0) from the next step.
+    pub fn set_shifting(&mut self, a: f64) -> Result<(), CoreError> {
+        if !(a.is_finite() && (0.0..=MAX_SHIFTING).contains(&a)) {
+            return Err(invalid(
+                "shifting",
+                a,
+                &format!("a shifting coefficient in [0, {MAX_SHIFTING}]"),
+            ));
+        }
+        self.cfg.shifting = a;
+        Ok(())
     }
 
     /// Body force (m/s²).
@@ -764,11 +814,19 @@ impl<const D: usize> Solver<D> {
         let t3 = Instant::now();
         self.timers.boundaries += (t1 - t0) + (t3 - t2);
         self.timers.integration += t2 - t1;
-        self.compute_forces()?;
+        self.shift_dt = if self.cfg.shifting > 0.0 { dt } else { 0.0 };
+        let forces = self.compute_forces();
+        self.shift_dt = 0.0;
+        forces?;
         let t4 = Instant::now();
         {
             let p = &mut self.particles;
             kick(&mut p.vel, &p.acc, &p.kind, 0.5 * dt);
+            if self.cfg.shifting > 0.0 {
+                for (x, s) in p.pos.iter_mut().zip(&self.shift) {
+                    *x += s;
+                }
+            }
         }
         let t5 = Instant::now();
         hooks.after_step(&mut self.hook_context(dt))?;
@@ -1166,11 +1224,55 @@ impl<const D: usize> Solver<D> {
                 }
             };
         }
-        self.halo.strip(&mut self.particles);
         let t3 = Instant::now();
+        if self.shift_dt > 0.0 {
+            // 1/n with the solids at n₀, as in the relaxation.
+            let p = &self.particles;
+            self.shift_points.clear();
+            self.shift_points.resize(
+                p.len(),
+                crate::physics::particle_shifting::ShiftPoint::default(),
+            );
+            self.shift_points
+                .par_chunks_mut(CHUNK)
+                .enumerate()
+                .for_each(|(c, out)| {
+                    for (k, o) in out.iter_mut().enumerate() {
+                        let i = c * CHUNK + k;
+                        let n = if p.kind[i] == Kind::Solid { n0 } else { p.n[i] };
+                        *o = crate::physics::particle_shifting::ShiftPoint::new(
+                            &p.pos[i],
+                            1.0 / n,
+                            p.phase[i],
+                            p.kind[i],
+                        );
+                    }
+                });
+            if self.shift_cap == 0.0 {
+                self.shift_cap =
+                    1.0 / crate::physics::particle_shifting::stiffest_mode(&kernel, self.cfg.dx);
+            }
+            self.shift.clear();
+            self.shift.resize(n_owned, Vector::<D>::zeros());
+            crate::physics::particle_shifting::run_shifts(
+                &kernel,
+                &self.shift_points,
+                &p.vel[..n_owned],
+                &p.kind[..n_owned],
+                &self.list,
+                self.cfg.shifting * h * self.shift_dt,
+                self.shift_cap,
+                crate::physics::particle_shifting::MAX_RUN_SHIFT * self.cfg.dx,
+                self.options.simd,
+                &mut self.shift,
+            );
+        }
+        self.halo.strip(&mut self.particles);
+        let t4 = Instant::now();
         self.timers.neighbour_search += t1 - t0;
         self.timers.density += t2 - t1;
         self.timers.forces += t3 - t2;
+        self.timers.shifting += t4 - t3;
         Ok(())
     }
 

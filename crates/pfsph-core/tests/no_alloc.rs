@@ -99,6 +99,8 @@ fn step_does_not_allocate_after_warm_up() {
             forced.set_force_all_terms(true);
             let mut options = drop_2d(48, 1e-5, true).unwrap();
             options.set_pass_options(non_default);
+            let mut shifted = channel_2d(40, 40, 1e-5, true).unwrap();
+            shifted.set_shifting(1.0).unwrap();
             let mut generic = channel_2d(40, 40, 1e-5, true).unwrap();
             generic.set_pass_options(PassOptions {
                 force_loop: ForceLoop::Generic,
@@ -115,6 +117,7 @@ fn step_does_not_allocate_after_warm_up() {
                 ("drop between walls", drop_2d(48, 1e-5, true).unwrap()),
                 ("non-default options", options),
                 ("generic force loop", generic),
+                ("two-phase channel with shifting", shifted),
             ]
         });
         for (name, mut solver) in scenes {

@@ -67,3 +67,143 @@ fn relaxation_leaves_an_unperturbed_lattice_where_it_is() {
         assert!((a - b).norm() < 1e-12 * 1e-5, "{a:?} moved to {b:?}");
     }
 }
+
+/// A jittered periodic lattice of one fluid, advected at a uniform 0.3 c: the same lattice
+/// seen from a moving frame, so only its acoustic noise can evolve. Particle-scale acoustic
+/// Reynolds number c h/ν = 400 (the drainage micromodels run at about 1400), so the noise
+/// is damped only slowly by viscosity.
+fn advected_lattice(shifting: f64) -> Solver<2> {
+    let dx = 1e-5;
+    let (domain, mut p) = common::periodic_box(32, 32, dx, 0.04, 1);
+    for i in 0..p.len() {
+        p.phase[i] = 0;
+        p.vel[i] = Vector::<2>::new(0.3, 0.0);
+    }
+    let eos = Eos::Tait(Tait::new(1000.0, 1.0, 7.0, 0.0).unwrap());
+    let phases = PhaseTable::new(
+        vec![Phase::fluid("w", 1e-4, eos).unwrap()],
+        ViscosityMean::Arithmetic,
+        None,
+    )
+    .unwrap();
+    let mut cfg = SolverConfig::new(KernelKind::Quintic, 4.0 * dx, dx, domain, phases);
+    cfg.guards.max_density_deviation = 0.5;
+    cfg.shifting = shifting;
+    Solver::new(cfg, p).unwrap()
+}
+
+fn momentum(s: &Solver<2>) -> Vector<2> {
+    let p = s.particles();
+    p.vel
+        .iter()
+        .zip(&p.mass)
+        .fold(Vector::<2>::zeros(), |acc, (v, m)| acc + v * *m)
+}
+
+/// Shifting during the run (Lind et al. 2012, `SolverConfig::shifting`) removes the lattice
+/// noise that the equations of motion alone leave ringing, and touches neither mass nor
+/// momentum (it moves particles, not velocities).
+#[test]
+fn shifting_during_the_run_smooths_an_advected_jittered_lattice() {
+    let mut dev = Vec::new();
+    for a in [0.0, 1.0] {
+        let mut s = advected_lattice(a);
+        let m0 = momentum(&s);
+        let start = s.last_step().max_density_deviation;
+        let mut info = s.last_step();
+        for _ in 0..200 {
+            info = s.step().unwrap();
+        }
+        let m1 = momentum(&s);
+        assert!(
+            (m1 - m0).norm() < 1e-12 * m0.norm(),
+            "A = {a}: momentum {m0:?} -> {m1:?}"
+        );
+        dev.push((start, info.max_density_deviation));
+    }
+    eprintln!("max |n/n0 - 1| (start, after 200 steps) without / with shifting: {dev:?}");
+    let (without, with) = (dev[0].1, dev[1].1);
+    assert!(
+        with < 0.2 * without,
+        "with shifting {with:.3e}, without {without:.3e}"
+    );
+}
+
+/// An unperturbed advected lattice has ∇C = 0: shifting moves nothing.
+#[test]
+fn shifting_leaves_an_advected_perfect_lattice_uniform() {
+    let dx = 1e-5;
+    let (domain, mut p) = common::periodic_box(32, 32, dx, 0.0, 1);
+    for i in 0..p.len() {
+        p.phase[i] = 0;
+        p.vel[i] = Vector::<2>::new(0.3, 0.0);
+    }
+    let eos = Eos::Tait(Tait::new(1000.0, 1.0, 7.0, 0.0).unwrap());
+    let phases = PhaseTable::new(
+        vec![Phase::fluid("w", 1e-3, eos).unwrap()],
+        ViscosityMean::Arithmetic,
+        None,
+    )
+    .unwrap();
+    let mut cfg = SolverConfig::new(KernelKind::Quintic, 4.0 * dx, dx, domain, phases);
+    cfg.shifting = 1.0;
+    let mut s = Solver::new(cfg, p).unwrap();
+    for _ in 0..50 {
+        s.step().unwrap();
+    }
+    assert!(
+        s.last_step().max_density_deviation < 1e-10,
+        "{}",
+        s.last_step().max_density_deviation
+    );
+}
+
+/// A shifting coefficient outside [0, 10] is refused by name, at construction and by the
+/// setter.
+#[test]
+fn a_bad_shifting_coefficient_is_refused_by_name() {
+    let mut s = advected_lattice(0.0);
+    for bad in [-1.0, 11.0, f64::NAN] {
+        let e = s.set_shifting(bad).unwrap_err().to_string();
+        assert!(e.contains("shifting"), "{e}");
+    }
+    s.set_shifting(2.0).unwrap();
+    let dx = 1e-5;
+    let (domain, p) = common::periodic_box(8, 8, dx, 0.0, 1);
+    let eos = Eos::Tait(Tait::new(1000.0, 1.0, 7.0, 0.0).unwrap());
+    let phases = PhaseTable::new(
+        vec![
+            Phase::fluid("w", 1e-3, eos).unwrap(),
+            Phase::fluid("n", 1e-3, eos).unwrap(),
+        ],
+        ViscosityMean::Arithmetic,
+        None,
+    )
+    .unwrap();
+    let mut cfg = SolverConfig::new(KernelKind::Quintic, 3.0 * dx, dx, domain, phases);
+    cfg.shifting = -0.5;
+    let e = Solver::new(cfg, p).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        "invalid parameter `shifting` = -0.5: a shifting coefficient in [0, 10]"
+    );
+}
+
+/// Shifting keeps the run bit-identical across thread counts.
+#[test]
+fn shifting_is_bitwise_the_same_on_one_and_two_threads() {
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let mut s = advected_lattice(1.0);
+            for _ in 0..50 {
+                s.step().unwrap();
+            }
+            s.particles().pos.clone()
+        })
+    };
+    assert!(run(1) == run(2));
+}

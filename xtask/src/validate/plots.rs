@@ -337,18 +337,34 @@ pub fn report(
         tier.name
     ));
     s.push_str(&format!(
-        "Template `{template}`; {} points; viscosities chosen for Re = {} on the narrowest throat, raised where needed so that both fluids have an Ohnesorge number μ/√(ρσh) ≥ {} (the Re column gives what each point ran at); a point the density guard stopped is rerun with both viscosities doubled, up to {} time(s) (Ca and M kept; the μ column gives the factor of the run reported); sweep wall time {seconds:.0} s in this invocation (a point already done is skipped, not rerun), {:.0} s of run time summed over the points reported (failed attempts not counted).\n\n",
+        "Template `{template}`; {} points; viscosities chosen for Re = {} on the narrowest throat, raised where needed so that both fluids have an Ohnesorge number μ/√(ρσh) ≥ {} (the Re column gives what each point ran at); {}a point the density guard stopped is rerun, up to {} time(s): {} (Ca and M kept; the μ × column gives the viscosity factor and the shifting coefficient A of the run reported); sweep wall time {seconds:.0} s in this invocation (a point already done is skipped, not rerun), {:.0} s of run time summed over the points reported (failed attempts not counted).\n\n",
         results.len(),
         tier.reynolds,
         tier.ohnesorge_min,
+        if tier.shifting > 0.0 {
+            format!(
+                "every point runs with particle shifting during the run (A = {}); ",
+                tier.shifting
+            )
+        } else {
+            String::new()
+        },
         tier.retries,
+        if tier.shifting > 0.0 {
+            "with both viscosities doubled each time".to_string()
+        } else {
+            format!(
+                "first at the same viscosities with particle shifting during the run (A = {}), then with both viscosities doubled",
+                super::RETRY_SHIFTING
+            )
+        },
         results
             .iter()
             .map(|r| r.wall_seconds)
             .filter(|w| w.is_finite())
             .sum::<f64>()
     ));
-    s.push_str("| log M | log Ca | log Ca measured | regime | reference | S_bt | D (box) | trapped | fingers | Re | μ × | steps | wall (s) | status |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    s.push_str("| log M | log Ca | log Ca measured | regime | reference | S_bt | D (box) | trapped | fingers | Re | μ × (A) | steps | wall (s) | status |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     let mut agree = 0;
     for r in results {
         let reference = reference_regime(r.log_m, r.log_ca, shift);
@@ -356,7 +372,7 @@ pub fn report(
             agree += 1;
         }
         s.push_str(&format!(
-            "| {:+.1} | {:+.1} | {:+.2} | {} | {} | {:.3} | {:.3} | {:.3} | {} | {:.2} | {}{} | {} | {:.0} | {} |\n",
+            "| {:+.1} | {:+.1} | {:+.2} | {} | {} | {:.3} | {:.3} | {:.3} | {} | {:.2} | {}{}{} | {} | {:.0} | {} |\n",
             r.log_m,
             r.log_ca,
             r.log_ca_measured,
@@ -368,6 +384,11 @@ pub fn report(
             r.fingers,
             r.reynolds,
             r.viscosity_factor,
+            if r.shifting > 0.0 {
+                format!(" (A {})", r.shifting)
+            } else {
+                String::new()
+            },
             if r.attempts > 1 { " (retry)" } else { "" },
             r.steps,
             r.wall_seconds,

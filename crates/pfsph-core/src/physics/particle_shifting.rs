@@ -33,8 +33,24 @@
 //! stiffest quintic mode: the iteration amplified it until the cap held it, and 30
 //! iterations left a bulk number-density noise of ±2 % on the drainage micromodels
 //! (docs/stability.md, "The initial relaxation").
+//!
+//! **During the run** ([`run_shifts`], scene key `shifting.coefficient`, off by default), the
+//! same gradient moves each free fluid particle after every step by Lind et al.'s (2012,
+//! J. Comput. Phys. 231, 1499, eq. 13) diffusion-like shift
+//!
+//! δr_i = −A h |v_i| Δt ∇C_i,
+//!
+//! h the support radius (Lind's 2h; A = 1 here is their A = 2), capped at the step 1/λ̂ that
+//! removes the stiffest lattice mode (so it never amplifies one) and at
+//! [`MAX_RUN_SHIFT`] Δx. A particle that sees the other fluid keeps only the component of its
+//! shift tangential to the fluid-fluid interface, whose normal is the colour gradient
+//! Σ_{j of the other fluid} F(r_ij) r_ij / n_j (the free-surface rule of Lind et al., applied to
+//! the fluid-fluid interface as Mokos et al. 2017, Comput. Part. Mech. 4, 1): shifting then
+//! does not carry particles across the interface that the pair-wise forces hold. Velocities
+//! are not corrected for the shift (Lind et al.'s Taylor correction is first order in δr,
+//! which is of order A |v| Δt ∇C h ≪ |v| Δt); mass and momentum are unchanged by it.
 
-use super::CHUNK;
+use super::{CHUNK, LANES};
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
 use crate::particles::{Kind, Vector};
@@ -137,6 +153,223 @@ pub fn shifts<K: Kernel<D>, const D: usize>(
         .reduce(|| 0.0, f64::max)
 }
 
+/// Largest in-run shift of a particle per step (in Δx).
+pub const MAX_RUN_SHIFT: f64 = 0.01;
+
+/// What [`run_shifts`] reads of every particle (owned and ghosts), packed into one record so
+/// that a neighbour costs one load.
+#[derive(Debug, Clone, Copy)]
+pub struct ShiftPoint<const D: usize> {
+    /// Position (m).
+    pub x: [f64; D],
+    /// 1/n (m^D); solids at 1/n₀.
+    pub inv_n: f64,
+    /// Phase index for fluid and buffer particles, [`SOLID_TAG`] for solids.
+    pub tag: u32,
+}
+
+impl<const D: usize> Default for ShiftPoint<D> {
+    fn default() -> Self {
+        Self {
+            x: [0.0; D],
+            inv_n: 0.0,
+            tag: 0,
+        }
+    }
+}
+
+/// [`ShiftPoint::tag`] of a solid particle.
+pub const SOLID_TAG: u32 = u32::MAX;
+
+impl<const D: usize> ShiftPoint<D> {
+    /// Pack a particle.
+    #[inline(always)]
+    pub fn new(x: &Vector<D>, inv_n: f64, phase: u8, kind: Kind) -> Self {
+        Self {
+            x: std::array::from_fn(|a| x[a]),
+            inv_n,
+            tag: if kind == Kind::Solid {
+                SOLID_TAG
+            } else {
+                u32::from(phase)
+            },
+        }
+    }
+}
+
+/// In-run shift δr_i = −min(`coef` |v_i|, `cap`) ∇C_i (`coef` = A h Δt in m·s, `cap` = 1/λ̂
+/// in m²) of every owned free fluid particle (`kind[i]` = fluid; `vel` and `kind` over the
+/// owned particles, `points` over owned particles and ghosts) into `shift` (zero for solids
+/// and buffers), its interface-normal part removed where the particle sees the other fluid,
+/// each at most `max_shift` (m) long. Returns the largest shift length (m). The row sums run
+/// in blocks of [`LANES`] neighbours like the force pass (`simd`: the AVX2 twin where the
+/// CPU has it; the same results bitwise).
+#[allow(clippy::too_many_arguments)]
+pub fn run_shifts<K: Kernel<D>, const D: usize>(
+    kernel: &K,
+    points: &[ShiftPoint<D>],
+    vel: &[Vector<D>],
+    kind: &[Kind],
+    list: &NeighbourList,
+    coef: f64,
+    cap: f64,
+    max_shift: f64,
+    simd: bool,
+    shift: &mut [Vector<D>],
+) -> f64 {
+    let wide = super::avx2(simd);
+    let args = ShiftArgs {
+        kernel,
+        points,
+        vel,
+        kind,
+        list,
+        coef,
+        cap,
+        max_shift,
+    };
+    shift
+        .par_chunks_mut(CHUNK)
+        .enumerate()
+        .map(|(c, s_c)| {
+            #[cfg(target_arch = "x86_64")]
+            if wide {
+                // SAFETY: the only precondition of a `#[target_feature(enable = "avx2")]`
+                // function is that the CPU has AVX2, which `avx2` detected at run time.
+                return unsafe { shift_chunk_avx2(&args, c * CHUNK, s_c) };
+            }
+            let _ = wide;
+            shift_chunk::<K, D, false>(&args, c * CHUNK, s_c)
+        })
+        .reduce(|| 0.0, f64::max)
+}
+
+/// What every chunk of [`run_shifts`] shares.
+struct ShiftArgs<'a, K, const D: usize> {
+    kernel: &'a K,
+    points: &'a [ShiftPoint<D>],
+    vel: &'a [Vector<D>],
+    kind: &'a [Kind],
+    list: &'a NeighbourList,
+    coef: f64,
+    cap: f64,
+    max_shift: f64,
+}
+
+/// [`shift_chunk`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn shift_chunk_avx2<K: Kernel<D>, const D: usize>(
+    args: &ShiftArgs<'_, K, D>,
+    i0: usize,
+    s_c: &mut [Vector<D>],
+) -> f64 {
+    shift_chunk::<K, D, true>(args, i0, s_c)
+}
+
+/// Lane accumulators of one row: ∇C, the other fluid's part of it, and its count.
+type ShiftAcc<'a, const D: usize> = (
+    &'a mut [[f64; LANES]; D],
+    &'a mut [[f64; LANES]; D],
+    &'a mut [f64; LANES],
+);
+
+/// One block of [`LANES`] neighbours `js` of `me`: gather, then lane-wise arithmetic.
+#[inline(always)]
+fn shift_block<K: Kernel<D>, const D: usize>(
+    kernel: &K,
+    points: &[ShiftPoint<D>],
+    me: &ShiftPoint<D>,
+    js: &[usize; LANES],
+    tiny: f64,
+    (g, normal, others): &mut ShiftAcc<'_, D>,
+) {
+    let mut d = [[0.0f64; LANES]; D];
+    let mut inv_n = [0.0f64; LANES];
+    let mut other = [0.0f64; LANES];
+    for l in 0..LANES {
+        let q = &points[js[l]];
+        for a in 0..D {
+            d[a][l] = me.x[a] - q.x[a];
+        }
+        inv_n[l] = q.inv_n;
+        // 1 for a particle of the other fluid, 0 for the same fluid or a solid.
+        other[l] = f64::from(u8::from((q.tag != me.tag) & (q.tag != SOLID_TAG)));
+    }
+    for l in 0..LANES {
+        let mut r2 = 0.0;
+        for a in 0..D {
+            r2 += d[a][l] * d[a][l];
+        }
+        let r = r2.sqrt();
+        let inv_r = 1.0 / if r > tiny { r } else { tiny };
+        let w = kernel.dw_dr(r) * inv_r * inv_n[l];
+        let wo = w * other[l];
+        for a in 0..D {
+            g[a][l] += d[a][l] * w;
+            normal[a][l] += d[a][l] * wo;
+        }
+        others[l] += other[l];
+    }
+}
+
+/// One chunk of [`run_shifts`], rows `i0 ..`; returns its largest shift.
+#[inline(always)]
+fn shift_chunk<K: Kernel<D>, const D: usize, const WIDE: bool>(
+    args: &ShiftArgs<'_, K, D>,
+    i0: usize,
+    s_c: &mut [Vector<D>],
+) -> f64 {
+    let tiny = 1e-12 * args.kernel.h();
+    let mut largest = 0.0f64;
+    for (k, s) in s_c.iter_mut().enumerate() {
+        let i = i0 + k;
+        *s = Vector::<D>::zeros();
+        if args.kind[i] != Kind::Fluid {
+            continue;
+        }
+        let step = (args.coef * args.vel[i].norm()).min(args.cap);
+        if step <= 0.0 {
+            continue;
+        }
+        let me = &args.points[i];
+        // Lane accumulators of ∇C, of the other fluid's part of it, and of its count.
+        let mut g = [[0.0f64; LANES]; D];
+        let mut normal = [[0.0f64; LANES]; D];
+        let mut others = [0.0f64; LANES];
+        let row = args.list.row(i);
+        let blocks = row.chunks_exact(LANES);
+        let rest = blocks.remainder();
+        let mut acc = (&mut g, &mut normal, &mut others);
+        for blk in blocks {
+            let js = std::array::from_fn(|l| blk[l] as usize);
+            shift_block(args.kernel, args.points, me, &js, tiny, &mut acc);
+        }
+        if !rest.is_empty() {
+            // Pad with the particle itself: d = 0 adds nothing.
+            let js = std::array::from_fn(|l| if l < rest.len() { rest[l] as usize } else { i });
+            shift_block(args.kernel, args.points, me, &js, tiny, &mut acc);
+        }
+        let sum = |acc: &[f64; LANES]| (acc[0] + acc[1]) + (acc[2] + acc[3]);
+        let mut ds = Vector::<D>::from_fn(|a, _| -step * sum(&g[a]));
+        if sum(&others) > 0.0 {
+            let n = Vector::<D>::from_fn(|a, _| sum(&normal[a]));
+            let len = n.norm();
+            if len > 0.0 {
+                let nh = n / len;
+                ds -= nh * ds.dot(&nh);
+            }
+        }
+        let len = ds.norm();
+        if len > args.max_shift {
+            ds *= args.max_shift / len;
+        }
+        largest = largest.max(ds.norm());
+        *s = ds;
+    }
+    largest
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -162,6 +395,93 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// A 2D lattice block (not periodic) of `n × n` particles at spacing `dx`, phase 1 from
+    /// column `split` on, with the brute-force neighbour list and 1/n₀ for every particle.
+    fn block(n: usize, dx: f64, split: usize, h: f64) -> (Vec<Vector<2>>, Vec<u8>, NeighbourList) {
+        let mut pos = Vec::new();
+        let mut phase = Vec::new();
+        for j in 0..n {
+            for i in 0..n {
+                pos.push(Vector::<2>::new(i as f64 * dx, j as f64 * dx));
+                phase.push(u8::from(i >= split));
+            }
+        }
+        let mut list = NeighbourList::default();
+        list.reset(pos.len(), pos.len());
+        for i in 0..pos.len() {
+            let mut c = 0;
+            for j in 0..pos.len() {
+                if i != j && (pos[i] - pos[j]).norm() < h {
+                    list.index[i * pos.len() + c] = j as u32;
+                    c += 1;
+                }
+            }
+            list.count[i] = c as u32;
+        }
+        (pos, phase, list)
+    }
+
+    /// The in-run shift pushes a displaced particle back towards its lattice site, except
+    /// across a fluid-fluid interface: next to one it keeps only the tangential part. It is
+    /// zero for particles at rest, and capped.
+    #[test]
+    fn run_shifts_restore_a_displaced_particle_tangentially_at_an_interface() {
+        let (dx, n) = (1.0e-5, 21);
+        let kernel = Quintic::<2>::new(4.0 * dx).unwrap();
+        let n0 = super::super::number_density::lattice_number_density(&kernel, dx);
+        let cap = 1.0 / stiffest_mode(&kernel, dx);
+        let centre = 10 * n + 10;
+        let shift_of_with = |split: usize, coef: f64, speed: f64, max_shift: f64, simd: bool| {
+            let (mut pos, phase, list) = block(n, dx, split, kernel.h());
+            pos[centre] += Vector::<2>::new(0.1 * dx, 0.1 * dx);
+            // The list is the lattice's: a pair the 0.14 Δx displacement brings inside h is
+            // missing, at W/W(0) < 1e-6.
+            let vel = vec![Vector::<2>::new(speed, 0.0); pos.len()];
+            let kind = vec![Kind::Fluid; pos.len()];
+            let points: Vec<_> = pos
+                .iter()
+                .zip(&phase)
+                .map(|(x, &ph)| ShiftPoint::new(x, 1.0 / n0, ph, Kind::Fluid))
+                .collect();
+            let mut shift = vec![Vector::<2>::zeros(); pos.len()];
+            run_shifts(
+                &kernel, &points, &vel, &kind, &list, coef, cap, max_shift, simd, &mut shift,
+            );
+            shift
+        };
+        // The AVX2 twin gives bitwise the same shifts as the baseline code.
+        assert_eq!(
+            shift_of_with(11, 1e-4, 1.0, dx, true),
+            shift_of_with(11, 1e-4, 1.0, dx, false)
+        );
+        let shift_of = |split: usize, coef: f64, speed: f64, max_shift: f64| {
+            shift_of_with(split, coef, speed, max_shift, true)[centre]
+        };
+        // One fluid: back towards the site along both axes (the diagonal, by symmetry).
+        let bulk = shift_of(n, 1e-4, 1.0, dx);
+        assert!(bulk[0] < 0.0 && bulk[1] < 0.0, "{bulk:?}");
+        assert!((bulk[0] / bulk[1] - 1.0).abs() < 0.05, "{bulk:?}");
+        // The interface x = 10.5 Δx, normal along x: only the y part is left.
+        let iface = shift_of(11, 1e-4, 1.0, dx);
+        assert!(iface[1] < 0.0, "{iface:?}");
+        assert!(iface[0].abs() < 0.02 * iface[1].abs(), "{iface:?}");
+        // At rest: nothing moves.
+        assert_eq!(shift_of(n, 1e-4, 0.0, dx), Vector::<2>::zeros());
+        // A huge coefficient is held at the stiffest-mode step 1/λ̂ ...
+        let big = shift_of(n, 1e6, 1.0, dx);
+        let at_cap = shift_of(n, cap, 1.0, dx);
+        assert!(
+            big == at_cap && big.norm() > 1e-3 * dx,
+            "{big:?} against {at_cap:?}"
+        );
+        // ... and at the length cap.
+        let short = shift_of(n, 1e6, 1.0, 1e-3 * dx);
+        assert!(
+            (short.norm() / (1e-3 * dx) - 1.0).abs() < 1e-12,
+            "{short:?}"
+        );
     }
 
     /// In 1D the symbol is exactly scalar: A(π/Δx) = Σ_j (1 − (−1)^j) W''(jΔx)/n₀, the

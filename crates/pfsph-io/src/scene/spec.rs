@@ -59,6 +59,9 @@ pub struct Scene {
     /// Time-step safety factors.
     #[serde(default)]
     pub time_step: TimeStepSpec,
+    /// Particle shifting during the run.
+    #[serde(default)]
+    pub shifting: ShiftingSpec,
     /// Stability guards.
     #[serde(default)]
     pub guards: GuardSpec,
@@ -471,6 +474,17 @@ pub mod pfsph_defaults {
     pub const VISCOUS: f64 = 0.015;
     /// Force factor.
     pub const FORCE: f64 = 0.15;
+}
+
+/// `[shifting]`: particle shifting during the run, δr_i = −A h |v_i| Δt ∇C_i after every
+/// step (Lind et al. 2012; `pfsph_core::physics::particle_shifting`), tangential to the
+/// fluid-fluid interface where a particle sees the other fluid.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShiftingSpec {
+    /// The coefficient A (dimensionless, 0 to 10; default 0: no shifting).
+    #[serde(default)]
+    pub coefficient: f64,
 }
 
 /// `[guards]`.

@@ -534,6 +534,13 @@ pub fn validate(s: &Scene, file: &Path) -> Result<Dimension, SceneError> {
     if let Some(m) = s.time_step.fixed {
         v.positive("time_step.fixed", m, "s")?;
     }
+    let a = s.shifting.coefficient;
+    if !(a.is_finite() && (0.0..=10.0).contains(&a)) {
+        return Err(v.err(
+            "shifting.coefficient",
+            format!("expected a shifting coefficient A in [0, 10] (dimensionless), found {a}"),
+        ));
+    }
     v.positive(
         "guards.max_density_deviation",
         s.guards.max_density_deviation,
