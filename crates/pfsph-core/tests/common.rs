@@ -56,3 +56,12 @@ pub fn two_fluid_phases(c: f64, s: f64) -> PhaseTable {
     )
     .unwrap()
 }
+
+/// Run `f` in a fresh rayon pool of `threads` threads.
+pub fn on_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(f)
+}

@@ -128,11 +128,7 @@ fn optimised_forces_match_reference_loop() {
 #[test]
 fn bitwise_identical_with_one_and_two_threads() {
     let run = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
-        pool.install(|| {
+        common::on_threads(threads, || {
             let mut s = solver(3, true);
             for _ in 0..40 {
                 s.step().unwrap();

@@ -72,9 +72,9 @@ fn relaxation_leaves_an_unperturbed_lattice_where_it_is() {
 /// seen from a moving frame, so only its acoustic noise can evolve. Particle-scale acoustic
 /// Reynolds number c h/ν = 400 (the drainage micromodels run at about 1400), so the noise
 /// is damped only slowly by viscosity.
-fn advected_lattice(shifting: f64) -> Solver<2> {
+fn advected_lattice(jitter: f64, shifting: f64) -> Solver<2> {
     let dx = 1e-5;
-    let (domain, mut p) = common::periodic_box(32, 32, dx, 0.04, 1);
+    let (domain, mut p) = common::periodic_box(32, 32, dx, jitter, 1);
     for i in 0..p.len() {
         p.phase[i] = 0;
         p.vel[i] = Vector::<2>::new(0.3, 0.0);
@@ -107,7 +107,7 @@ fn momentum(s: &Solver<2>) -> Vector<2> {
 fn shifting_during_the_run_smooths_an_advected_jittered_lattice() {
     let mut dev = Vec::new();
     for a in [0.0, 1.0] {
-        let mut s = advected_lattice(a);
+        let mut s = advected_lattice(0.04, a);
         let m0 = momentum(&s);
         let start = s.last_step().max_density_deviation;
         let mut info = s.last_step();
@@ -132,22 +132,7 @@ fn shifting_during_the_run_smooths_an_advected_jittered_lattice() {
 /// An unperturbed advected lattice has ∇C = 0: shifting moves nothing.
 #[test]
 fn shifting_leaves_an_advected_perfect_lattice_uniform() {
-    let dx = 1e-5;
-    let (domain, mut p) = common::periodic_box(32, 32, dx, 0.0, 1);
-    for i in 0..p.len() {
-        p.phase[i] = 0;
-        p.vel[i] = Vector::<2>::new(0.3, 0.0);
-    }
-    let eos = Eos::Tait(Tait::new(1000.0, 1.0, 7.0, 0.0).unwrap());
-    let phases = PhaseTable::new(
-        vec![Phase::fluid("w", 1e-3, eos).unwrap()],
-        ViscosityMean::Arithmetic,
-        None,
-    )
-    .unwrap();
-    let mut cfg = SolverConfig::new(KernelKind::Quintic, 4.0 * dx, dx, domain, phases);
-    cfg.shifting = 1.0;
-    let mut s = Solver::new(cfg, p).unwrap();
+    let mut s = advected_lattice(0.0, 1.0);
     for _ in 0..50 {
         s.step().unwrap();
     }
@@ -162,7 +147,7 @@ fn shifting_leaves_an_advected_perfect_lattice_uniform() {
 /// setter.
 #[test]
 fn a_bad_shifting_coefficient_is_refused_by_name() {
-    let mut s = advected_lattice(0.0);
+    let mut s = advected_lattice(0.0, 0.0);
     for bad in [-1.0, 11.0, f64::NAN] {
         let e = s.set_shifting(bad).unwrap_err().to_string();
         assert!(e.contains("shifting"), "{e}");
@@ -193,12 +178,8 @@ fn a_bad_shifting_coefficient_is_refused_by_name() {
 #[test]
 fn shifting_is_bitwise_the_same_on_one_and_two_threads() {
     let run = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
-        pool.install(|| {
-            let mut s = advected_lattice(1.0);
+        common::on_threads(threads, || {
+            let mut s = advected_lattice(0.04, 1.0);
             for _ in 0..50 {
                 s.step().unwrap();
             }
