@@ -9,6 +9,18 @@ mod common;
 use pfsph_core::prelude::*;
 
 fn perturbed_lattice(kernel: KernelKind, hdx: f64, jitter: f64, seed: u64) -> Solver<2> {
+    let (cfg, p) = perturbed_lattice_config(kernel, hdx, jitter, seed);
+    Solver::new(cfg, p).unwrap()
+}
+
+/// The configuration and particles of [`perturbed_lattice`]: two fluids on a 32 × 32
+/// periodic lattice jittered by `jitter`·Δx.
+fn perturbed_lattice_config(
+    kernel: KernelKind,
+    hdx: f64,
+    jitter: f64,
+    seed: u64,
+) -> (SolverConfig<2>, Particles<2>) {
     let dx = 1e-5;
     let (domain, p) = common::periodic_box(32, 32, dx, jitter, seed);
     let eos = Eos::Tait(Tait::new(1000.0, 1.0, 7.0, 0.0).unwrap());
@@ -23,7 +35,7 @@ fn perturbed_lattice(kernel: KernelKind, hdx: f64, jitter: f64, seed: u64) -> So
     .unwrap();
     let mut cfg = SolverConfig::new(kernel, hdx * dx, dx, domain, phases);
     cfg.guards.max_density_deviation = 0.5;
-    Solver::new(cfg, p).unwrap()
+    (cfg, p)
 }
 
 #[test]
@@ -153,19 +165,7 @@ fn a_bad_shifting_coefficient_is_refused_by_name() {
         assert!(e.contains("shifting"), "{e}");
     }
     s.set_shifting(2.0).unwrap();
-    let dx = 1e-5;
-    let (domain, p) = common::periodic_box(8, 8, dx, 0.0, 1);
-    let eos = Eos::Tait(Tait::new(1000.0, 1.0, 7.0, 0.0).unwrap());
-    let phases = PhaseTable::new(
-        vec![
-            Phase::fluid("w", 1e-3, eos).unwrap(),
-            Phase::fluid("n", 1e-3, eos).unwrap(),
-        ],
-        ViscosityMean::Arithmetic,
-        None,
-    )
-    .unwrap();
-    let mut cfg = SolverConfig::new(KernelKind::Quintic, 3.0 * dx, dx, domain, phases);
+    let (mut cfg, p) = perturbed_lattice_config(KernelKind::Quintic, 3.0, 0.0, 1);
     cfg.shifting = -0.5;
     let e = Solver::new(cfg, p).unwrap_err().to_string();
     assert_eq!(
