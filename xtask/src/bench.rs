@@ -251,6 +251,23 @@ fn plan(quick: bool) -> Vec<Case> {
         steps,
         variants: opts,
     });
+    v.push(Case::Ablation {
+        name: "particle shifting on drainage".into(),
+        target,
+        threads: 1,
+        warm,
+        steps,
+        variants: vec![
+            var("no shifting (default)", "drainage", "default", false),
+            var(
+                "A = 1, fused into the force pass",
+                "drainage",
+                "shift",
+                false,
+            ),
+            var("A = 1, separate pass", "drainage", "sepshift", false),
+        ],
+    });
     v
 }
 
@@ -279,8 +296,10 @@ fn spawn(case: &Case) -> Result<Vec<Row>> {
     Ok(serde_json::from_str(line)?)
 }
 
-fn options(spec: &str) -> Result<PassOptions> {
+/// Pass options and the in-run shifting coefficient of a variant's option list.
+fn options(spec: &str) -> Result<(PassOptions, f64)> {
     let mut o = PassOptions::default();
+    let mut shifting = 0.0;
     for part in spec.split(',').filter(|s| !s.is_empty()) {
         match part {
             "default" => {}
@@ -293,10 +312,17 @@ fn options(spec: &str) -> Result<PassOptions> {
             "scalar" => o.force_loop = ForceLoop::Scalar,
             "generic" => o.force_loop = ForceLoop::Generic,
             "nosimd" => o.simd = false,
+            // Particle shifting during the run, A = 1: fused into the force pass (the
+            // solver's default when shifting is on) or as its separate pass.
+            "shift" => shifting = 1.0,
+            "sepshift" => {
+                shifting = 1.0;
+                o.fused_shift = false;
+            }
             other => bail!("unknown pass option `{other}`"),
         }
     }
-    Ok(o)
+    Ok((o, shifting))
 }
 
 /// A bench scene of about `target` particles.
@@ -513,7 +539,9 @@ fn measure(case: &Case) -> Result<Vec<Row>> {
             let mut solvers = Vec::new();
             for v in variants {
                 let mut s = build(&v.scene, *target)?;
-                s.set_pass_options(options(&v.options)?);
+                let (o, shifting) = options(&v.options)?;
+                s.set_pass_options(o);
+                s.set_shifting(shifting)?;
                 s.set_force_all_terms(v.force_all_terms);
                 for _ in 0..*warm {
                     s.step()?;

@@ -6,9 +6,10 @@
 //! `channel2` (two fluids), `drop`, `drop_solid`; size: particles across (the channel is
 //! size × size fluid, the drop box size × size). Each variant is a comma list of
 //! `cells1|cells2|cells3`, `branchy|branchless`, `blocked|scalar|generic`, `nosimd`,
-//! `forced` (force every term on: the two-phase path), `t1|t2|t3|t4` (step on a rayon pool
-//! of its own with that many threads; default: the global pool); default: the solver's
-//! defaults. The variants run interleaved step by step on identical scenes and the
+//! `forced` (force every term on: the two-phase path), `shift` (particle shifting during the
+//! run, A = 1, fused into the force pass), `sepshift` (the same with the separate shift pass),
+//! `t1|t2|t3|t4` (step on a rayon pool of its own with that many threads; default: the
+//! global pool); default: the solver's defaults. The variants run interleaved step by step on identical scenes and the
 //! median step time of each is printed with its ratio to the first.
 use pfsph_core::physics::{ForceLoop, PassOptions, Scan};
 use pfsph_core::prelude::*;
@@ -30,10 +31,11 @@ fn build(scene: &str, size: usize) -> Solver<2> {
     }
 }
 
-fn options(spec: &str) -> (PassOptions, bool, Option<usize>) {
+fn options(spec: &str) -> (PassOptions, bool, Option<usize>, f64) {
     let mut o = PassOptions::default();
     let mut forced = false;
     let mut threads = None;
+    let mut shifting = 0.0;
     for part in spec.split(',').filter(|s| !s.is_empty()) {
         match part {
             "forced" => forced = true,
@@ -50,11 +52,16 @@ fn options(spec: &str) -> (PassOptions, bool, Option<usize>) {
             "scalar" => o.force_loop = ForceLoop::Scalar,
             "generic" => o.force_loop = ForceLoop::Generic,
             "nosimd" => o.simd = false,
+            "shift" => shifting = 1.0,
+            "sepshift" => {
+                shifting = 1.0;
+                o.fused_shift = false;
+            }
             "default" => {}
             other => panic!("unknown option {other}"),
         }
     }
-    (o, forced, threads)
+    (o, forced, threads, shifting)
 }
 
 fn main() {
@@ -86,8 +93,9 @@ fn main() {
         .enumerate()
         .map(|(k, s)| {
             let mut sol = build(scene, size);
-            let (o, forced, _) = options(s);
+            let (o, forced, _, shifting) = options(s);
             sol.set_pass_options(o);
+            sol.set_shifting(shifting).unwrap();
             if forced {
                 sol.set_force_all_terms(true);
             }
@@ -121,13 +129,14 @@ fn main() {
         }
         let tm = solvers[k].timers();
         println!(
-            "{scene} {n} particles ({pairs:.1} pairs each) [{spec}]: median step {:.3} ms, {:.3e} particle-steps/s, ratio {:.3}; split ns {:.2} dens {:.2} forces {:.2} integ {:.2} s",
+            "{scene} {n} particles ({pairs:.1} pairs each) [{spec}]: median step {:.3} ms, {:.3e} particle-steps/s, ratio {:.3}; split ns {:.2} dens {:.2} forces {:.2} shift {:.2} integ {:.2} s",
             med * 1e3,
             n as f64 / med,
             med / first,
             tm.neighbour_search.as_secs_f64(),
             tm.density.as_secs_f64(),
             tm.forces.as_secs_f64(),
+            tm.shifting.as_secs_f64(),
             tm.integration.as_secs_f64()
         );
     }

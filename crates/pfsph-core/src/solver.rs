@@ -24,12 +24,13 @@ use crate::particles::{Kind, Particles, Vector};
 use crate::phases::{MAX_PHASES, PhaseTable};
 use crate::physics::momentum::{
     ForceInputs, ForceParams, ForceStats, PackedParticle, accelerations, accelerations_generic,
-    accelerations_packed,
+    accelerations_packed, accelerations_packed_shifted,
 };
 use crate::physics::number_density::{
     density_and_neighbours, density_and_neighbours_branchy, density_and_neighbours_simd,
     lattice_number_density,
 };
+use crate::physics::particle_shifting::RunShift;
 use crate::physics::wall_extrapolation::{WallInputs, WallParams, WallVelocity, extrapolate};
 use crate::physics::{CHUNK, ForceLoop, PassOptions, Scan};
 use crate::timestep::{DtLimits, TimeStepConfig, time_step};
@@ -201,13 +202,16 @@ pub struct Timers {
     pub neighbour_search: Duration,
     /// Number density, neighbour list and EOS.
     pub density: Duration,
-    /// Wall extrapolation and accelerations.
+    /// Wall extrapolation and accelerations (with the particle shift fused into the force
+    /// pass, the default, its cost too).
     pub forces: Duration,
     /// Kicks, drift, guards and Δt.
     pub integration: Duration,
     /// Boundary hooks.
     pub boundaries: Duration,
-    /// Particle shifting during the run ([`SolverConfig::shifting`]).
+    /// Particle shifting during the run ([`SolverConfig::shifting`]) where it runs as a
+    /// separate pass ([`crate::physics::PassOptions::fused_shift`] off, or a force loop other
+    /// than the blocked one); fused, it is counted in `forces` and this stays near zero.
     pub shifting: Duration,
 }
 
@@ -1153,6 +1157,24 @@ impl<const D: usize> Solver<D> {
             s: &self.cfg.phases.s,
         };
         let list = &self.list;
+        // The in-run shift of this step (Δt = `shift_dt`), fused into the blocked force pass
+        // or, with another force loop, computed by the separate pass below.
+        let run_shift = if self.shift_dt > 0.0 {
+            if self.shift_cap == 0.0 {
+                self.shift_cap =
+                    1.0 / crate::physics::particle_shifting::stiffest_mode(&kernel, self.cfg.dx);
+            }
+            self.shift.clear();
+            self.shift.resize(n_owned, Vector::<D>::zeros());
+            Some(RunShift {
+                coef: self.cfg.shifting * h * self.shift_dt,
+                cap: self.shift_cap,
+                max_shift: crate::physics::particle_shifting::MAX_RUN_SHIFT * self.cfg.dx,
+            })
+        } else {
+            None
+        };
+        let mut shift_done = false;
         if self.options.force_loop == ForceLoop::Blocked {
             // Packed force inputs over all particles (owned and ghosts).
             let p = &self.particles;
@@ -1165,7 +1187,9 @@ impl<const D: usize> Solver<D> {
                     let i0 = c * CHUNK;
                     for (k, o) in out.iter_mut().enumerate() {
                         let i = i0 + k;
-                        *o = PackedParticle::new(&p.pos[i], &p.vel[i], p.p[i], p.n[i], p.phase[i]);
+                        *o = PackedParticle::new(
+                            &p.pos[i], &p.vel[i], p.p[i], p.n[i], p.phase[i], p.kind[i], n0,
+                        );
                     }
                 });
             let p = &mut self.particles;
@@ -1173,19 +1197,39 @@ impl<const D: usize> Solver<D> {
             let acc = &mut p.acc[..n_owned];
             let packed = &self.packed;
             let simd = self.options.simd;
-            self.force_stats = match (pairwise, viscous) {
-                (true, true) => accelerations_packed::<K, D, true, true>(
-                    &kernel, &params, packed, kind, mass, list, acc, simd,
-                ),
-                (true, false) => accelerations_packed::<K, D, true, false>(
-                    &kernel, &params, packed, kind, mass, list, acc, simd,
-                ),
-                (false, true) => accelerations_packed::<K, D, false, true>(
-                    &kernel, &params, packed, kind, mass, list, acc, simd,
-                ),
-                (false, false) => accelerations_packed::<K, D, false, false>(
-                    &kernel, &params, packed, kind, mass, list, acc, simd,
-                ),
+            let fused = run_shift.filter(|_| self.options.fused_shift);
+            self.force_stats = if let Some(rs) = &fused {
+                shift_done = true;
+                let shift = &mut self.shift;
+                match (pairwise, viscous) {
+                    (true, true) => accelerations_packed_shifted::<K, D, true, true>(
+                        &kernel, &params, packed, kind, mass, list, acc, rs, shift, simd,
+                    ),
+                    (true, false) => accelerations_packed_shifted::<K, D, true, false>(
+                        &kernel, &params, packed, kind, mass, list, acc, rs, shift, simd,
+                    ),
+                    (false, true) => accelerations_packed_shifted::<K, D, false, true>(
+                        &kernel, &params, packed, kind, mass, list, acc, rs, shift, simd,
+                    ),
+                    (false, false) => accelerations_packed_shifted::<K, D, false, false>(
+                        &kernel, &params, packed, kind, mass, list, acc, rs, shift, simd,
+                    ),
+                }
+            } else {
+                match (pairwise, viscous) {
+                    (true, true) => accelerations_packed::<K, D, true, true>(
+                        &kernel, &params, packed, kind, mass, list, acc, simd,
+                    ),
+                    (true, false) => accelerations_packed::<K, D, true, false>(
+                        &kernel, &params, packed, kind, mass, list, acc, simd,
+                    ),
+                    (false, true) => accelerations_packed::<K, D, false, true>(
+                        &kernel, &params, packed, kind, mass, list, acc, simd,
+                    ),
+                    (false, false) => accelerations_packed::<K, D, false, false>(
+                        &kernel, &params, packed, kind, mass, list, acc, simd,
+                    ),
+                }
             };
         } else {
             // P/n² and 1/n over all particles, separate arrays.
@@ -1225,8 +1269,8 @@ impl<const D: usize> Solver<D> {
             };
         }
         let t3 = Instant::now();
-        if self.shift_dt > 0.0 {
-            // 1/n with the solids at n₀, as in the relaxation.
+        if let (Some(rs), false) = (&run_shift, shift_done) {
+            // The separate shift pass (the fused one's oracle), 1/n with the solids at n₀.
             let p = &self.particles;
             self.shift_points.clear();
             self.shift_points.resize(
@@ -1248,21 +1292,13 @@ impl<const D: usize> Solver<D> {
                         );
                     }
                 });
-            if self.shift_cap == 0.0 {
-                self.shift_cap =
-                    1.0 / crate::physics::particle_shifting::stiffest_mode(&kernel, self.cfg.dx);
-            }
-            self.shift.clear();
-            self.shift.resize(n_owned, Vector::<D>::zeros());
             crate::physics::particle_shifting::run_shifts(
                 &kernel,
                 &self.shift_points,
                 &p.vel[..n_owned],
                 &p.kind[..n_owned],
                 &self.list,
-                self.cfg.shifting * h * self.shift_dt,
-                self.shift_cap,
-                crate::physics::particle_shifting::MAX_RUN_SHIFT * self.cfg.dx,
+                rs,
                 self.options.simd,
                 &mut self.shift,
             );

@@ -88,6 +88,7 @@ fn step_does_not_allocate_after_warm_up() {
         scan: Scan::Branchy,
         force_loop: ForceLoop::Scalar,
         simd: false,
+        fused_shift: false,
     };
     for threads in [1usize, 2] {
         let pool = rayon::ThreadPoolBuilder::new()
@@ -101,6 +102,12 @@ fn step_does_not_allocate_after_warm_up() {
             options.set_pass_options(non_default);
             let mut shifted = channel_2d(40, 40, 1e-5, true).unwrap();
             shifted.set_shifting(1.0).unwrap();
+            let mut separate = channel_2d(40, 40, 1e-5, true).unwrap();
+            separate.set_shifting(1.0).unwrap();
+            separate.set_pass_options(PassOptions {
+                fused_shift: false,
+                ..PassOptions::default()
+            });
             let mut generic = channel_2d(40, 40, 1e-5, true).unwrap();
             generic.set_pass_options(PassOptions {
                 force_loop: ForceLoop::Generic,
@@ -118,6 +125,7 @@ fn step_does_not_allocate_after_warm_up() {
                 ("non-default options", options),
                 ("generic force loop", generic),
                 ("two-phase channel with shifting", shifted),
+                ("two-phase channel, separate shift pass", separate),
             ]
         });
         for (name, mut solver) in scenes {

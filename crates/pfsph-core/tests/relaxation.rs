@@ -188,3 +188,49 @@ fn shifting_is_bitwise_the_same_on_one_and_two_threads() {
     };
     assert!(run(1) == run(2));
 }
+
+/// The shift fused into the blocked force pass (`PassOptions::fused_shift`, the default) is
+/// bitwise the separate pass `particle_shifting::run_shifts`, its oracle: two-fluid scenes
+/// with walls (the solid tag and the solids' 1/n₀ weight) and with and without the
+/// pair-wise term's inlined block, on the AVX2 twins and on the baseline code.
+#[test]
+fn the_fused_shift_is_bitwise_the_separate_pass() {
+    use pfsph_core::physics::PassOptions;
+    use pfsph_core::scenes::{channel_2d, drop_2d};
+    type Build = fn() -> Solver<2>;
+    let scenes: [(&str, Build); 3] = [
+        ("two-phase channel", || {
+            channel_2d(40, 40, 1e-5, true).unwrap()
+        }),
+        ("one-fluid channel", || {
+            channel_2d(40, 40, 1e-5, false).unwrap()
+        }),
+        ("drop between walls", || drop_2d(48, 1e-5, true).unwrap()),
+    ];
+    for (name, build) in scenes {
+        for simd in [true, false] {
+            let run = |shifting: f64, fused: bool| {
+                let mut s = build();
+                s.set_shifting(shifting).unwrap();
+                s.set_pass_options(PassOptions {
+                    simd,
+                    fused_shift: fused,
+                    ..PassOptions::default()
+                });
+                for _ in 0..60 {
+                    s.step().unwrap();
+                }
+                s.particles().pos.clone()
+            };
+            let fused = run(1.0, true);
+            assert!(
+                fused == run(1.0, false),
+                "{name}, simd {simd}: fused and separate shifts differ"
+            );
+            assert!(
+                fused != run(0.0, true),
+                "{name}, simd {simd}: shifting moved nothing, so the comparison is empty"
+            );
+        }
+    }
+}

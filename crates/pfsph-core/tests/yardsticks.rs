@@ -125,6 +125,7 @@ fn all_options() -> Vec<PassOptions> {
                         scan,
                         force_loop,
                         simd,
+                        fused_shift: true,
                     });
                 }
             }

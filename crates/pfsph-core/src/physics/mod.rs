@@ -58,6 +58,11 @@ pub struct PassOptions {
     /// Run the AVX2 twins of the blocked loops where the CPU has AVX2 (same results
     /// bitwise; `false` keeps the baseline x86-64 code).
     pub simd: bool,
+    /// With particle shifting on and the blocked force loop: accumulate the shift in the
+    /// force pass ([`momentum::accelerations_packed_shifted`]; `false`: the separate pass
+    /// [`particle_shifting::run_shifts`], which the other force loops always use). Same
+    /// shifts bitwise.
+    pub fused_shift: bool,
 }
 
 impl Default for PassOptions {
@@ -67,6 +72,7 @@ impl Default for PassOptions {
             scan: Scan::Branchless,
             force_loop: ForceLoop::Blocked,
             simd: true,
+            fused_shift: true,
         }
     }
 }

@@ -27,6 +27,7 @@
 //! terms) are kept as ablation baselines, [`accelerations_reference`] as the O(N²) oracle.
 
 use super::pairwise_force::{PairwiseProfile, cos_0_to_3pi_2};
+use super::particle_shifting::{RunShift, SOLID_TAG, ShiftLanes};
 use super::{CHUNK, LANES};
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
@@ -93,7 +94,8 @@ impl ForceStats {
 }
 
 /// The force inputs of one particle, packed so that a neighbour's data is one cache line
-/// (2D: 56 bytes padded to 64).
+/// (2D: 64 bytes), with what the fused particle-shifting sums read
+/// ([`accelerations_packed_shifted`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C, align(32))]
 pub struct PackedParticle<const D: usize> {
@@ -105,8 +107,13 @@ pub struct PackedParticle<const D: usize> {
     pub p_over_n2: f64,
     /// 1/n (m^D).
     pub inv_n: f64,
+    /// 1/n with the solids at 1/n₀ (m^D): the weight of the particle concentration
+    /// C = Σ W/n of particle shifting.
+    pub shift_inv_n: f64,
     /// Phase index.
-    pub phase: usize,
+    pub phase: u32,
+    /// The phase for fluid and buffer particles, [`SOLID_TAG`] for solids.
+    pub tag: u32,
 }
 
 impl<const D: usize> Default for PackedParticle<D> {
@@ -116,21 +123,35 @@ impl<const D: usize> Default for PackedParticle<D> {
             v: [0.0; D],
             p_over_n2: 0.0,
             inv_n: 0.0,
+            shift_inv_n: 0.0,
             phase: 0,
+            tag: 0,
         }
     }
 }
 
 impl<const D: usize> PackedParticle<D> {
-    /// Pack position, velocity, pressure, number density and phase.
+    /// Pack position, velocity, pressure, number density, phase and kind (`n0`: the rest
+    /// number density, which stands for a solid's n in the shifting weight).
     #[inline(always)]
-    pub fn new(x: &Vector<D>, v: &Vector<D>, p: f64, n: f64, phase: u8) -> Self {
+    pub fn new(
+        x: &Vector<D>,
+        v: &Vector<D>,
+        p: f64,
+        n: f64,
+        phase: u8,
+        kind: Kind,
+        n0: f64,
+    ) -> Self {
+        let solid = kind == Kind::Solid;
         Self {
             x: std::array::from_fn(|a| x[a]),
             v: std::array::from_fn(|a| v[a]),
             p_over_n2: p / (n * n),
             inv_n: 1.0 / n,
-            phase: phase as usize,
+            shift_inv_n: 1.0 / if solid { n0 } else { n },
+            phase: u32::from(phase),
+            tag: if solid { SOLID_TAG } else { u32::from(phase) },
         }
     }
 }
@@ -154,24 +175,108 @@ pub fn accelerations_packed<
     acc: &mut [Vector<D>],
     simd: bool,
 ) -> ForceStats {
+    packed_pass::<K, D, PAIRWISE, VISCOUS, false>(
+        kernel,
+        params,
+        packed,
+        kind,
+        mass,
+        list,
+        acc,
+        (&RunShift::OFF, &mut []),
+        simd,
+    )
+}
+
+/// [`accelerations_packed`] with the in-run particle shift of every owned free fluid
+/// particle into `shift` (same length as `acc`), fused into the pair loop: the force pass
+/// already has r_ij, F(r_ij) and the neighbour's record, so the shift costs the
+/// accumulation of Σ F r_ij / n_j and of its other-fluid part per pair
+/// ([`ShiftLanes::add`]). The shifts are bitwise those of the separate pass
+/// [`super::particle_shifting::run_shifts`] (same arithmetic, same order: its test oracle).
+///
+/// # Panics
+/// If `shift` and `acc` differ in length.
+#[allow(clippy::too_many_arguments)]
+pub fn accelerations_packed_shifted<
+    K: Kernel<D>,
+    const D: usize,
+    const PAIRWISE: bool,
+    const VISCOUS: bool,
+>(
+    kernel: &K,
+    params: &ForceParams<'_, D>,
+    packed: &[PackedParticle<D>],
+    kind: &[Kind],
+    mass: &[f64],
+    list: &NeighbourList,
+    acc: &mut [Vector<D>],
+    rs: &RunShift,
+    shift: &mut [Vector<D>],
+    simd: bool,
+) -> ForceStats {
+    assert_eq!(shift.len(), acc.len(), "one shift per acceleration");
+    packed_pass::<K, D, PAIRWISE, VISCOUS, true>(
+        kernel,
+        params,
+        packed,
+        kind,
+        mass,
+        list,
+        acc,
+        (rs, shift),
+        simd,
+    )
+}
+
+/// The packed force pass, with the fused shift when `SHIFT` (then `shift.1` has the length
+/// of `acc`; otherwise it is empty).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn packed_pass<
+    K: Kernel<D>,
+    const D: usize,
+    const PAIRWISE: bool,
+    const VISCOUS: bool,
+    const SHIFT: bool,
+>(
+    kernel: &K,
+    params: &ForceParams<'_, D>,
+    packed: &[PackedParticle<D>],
+    kind: &[Kind],
+    mass: &[f64],
+    list: &NeighbourList,
+    acc: &mut [Vector<D>],
+    (rs, shift): (&RunShift, &mut [Vector<D>]),
+    simd: bool,
+) -> ForceStats {
     let wide = super::avx2(simd);
-    acc.par_chunks_mut(CHUNK)
-        .enumerate()
-        .map(|(chunk, a_c)| {
-            let args = (kernel, params, packed, kind, mass, list, chunk * CHUNK, a_c);
-            #[cfg(target_arch = "x86_64")]
-            if wide {
-                // SAFETY: the only precondition of a `#[target_feature(enable = "avx2")]`
-                // function is that the CPU has AVX2, which `avx2` detected at run time.
-                // The AVX2 twin is the same code with 4-wide registers: it gives bitwise
-                // the same results (no FMA contraction) and measured 20–25 % faster
-                // (docs/benchmarks.md).
-                return unsafe { force_chunk_avx2::<K, D, PAIRWISE, VISCOUS>(args) };
-            }
-            let _ = wide;
-            force_chunk::<K, D, PAIRWISE, VISCOUS, false>(args)
-        })
-        .reduce(ForceStats::default, ForceStats::merge)
+    let chunk_of = |chunk: usize, a_c: &mut [Vector<D>], s_c: &mut [Vector<D>]| {
+        let args = (kernel, params, packed, kind, mass, list, chunk * CHUNK, a_c);
+        #[cfg(target_arch = "x86_64")]
+        if wide {
+            // SAFETY: the only precondition of a `#[target_feature(enable = "avx2")]`
+            // function is that the CPU has AVX2, which `avx2` detected at run time.
+            // The AVX2 twin is the same code with 4-wide registers: it gives bitwise
+            // the same results (no FMA contraction) and measured 20–25 % faster
+            // (docs/benchmarks.md).
+            return unsafe { force_chunk_avx2::<K, D, PAIRWISE, VISCOUS, SHIFT>(args, rs, s_c) };
+        }
+        let _ = wide;
+        force_chunk::<K, D, PAIRWISE, VISCOUS, SHIFT, false>(args, rs, s_c)
+    };
+    if SHIFT {
+        acc.par_chunks_mut(CHUNK)
+            .zip(shift.par_chunks_mut(CHUNK))
+            .enumerate()
+            .map(|(chunk, (a_c, s_c))| chunk_of(chunk, a_c, s_c))
+            .reduce(ForceStats::default, ForceStats::merge)
+    } else {
+        acc.par_chunks_mut(CHUNK)
+            .enumerate()
+            .map(|(chunk, a_c)| chunk_of(chunk, a_c, &mut []))
+            .reduce(ForceStats::default, ForceStats::merge)
+    }
 }
 
 /// Arguments of one chunk of the force pass: kernel, params, packed inputs, kinds, masses,
@@ -187,7 +292,8 @@ type ForceChunk<'a, 'b, K, const D: usize> = (
     &'a mut [Vector<D>],
 );
 
-/// One chunk of [`accelerations_packed`]; `WIDE`: this is the body of the AVX2 twin (see
+/// One chunk of [`accelerations_packed`] (`SHIFT`: with the shifts of its rows into `s_c`,
+/// [`accelerations_packed_shifted`]); `WIDE`: this is the body of the AVX2 twin (see
 /// [`block`]).
 #[inline(always)]
 fn force_chunk<
@@ -195,9 +301,12 @@ fn force_chunk<
     const D: usize,
     const PAIRWISE: bool,
     const VISCOUS: bool,
+    const SHIFT: bool,
     const WIDE: bool,
 >(
     (kernel, params, packed, kind, mass, list, i0, a_c): ForceChunk<'_, '_, K, D>,
+    rs: &RunShift,
+    s_c: &mut [Vector<D>],
 ) -> ForceStats {
     let k_cos = 1.5 * std::f64::consts::PI / kernel.h();
     let tiny = 1e-12 * kernel.h();
@@ -206,9 +315,13 @@ fn force_chunk<
         let i = i0 + k;
         if kind[i] != Kind::Fluid {
             *a_i = Vector::<D>::zeros();
+            if SHIFT {
+                s_c[k] = Vector::<D>::zeros();
+            }
             continue;
         }
-        let f = pair_sum::<K, D, PAIRWISE, VISCOUS, WIDE>(
+        let mut lanes = ShiftLanes::<D>::default();
+        let f = pair_sum_with::<K, D, PAIRWISE, VISCOUS, SHIFT, WIDE>(
             kernel,
             params,
             packed,
@@ -216,10 +329,15 @@ fn force_chunk<
             list.row(i),
             k_cos,
             tiny,
+            &mut lanes,
         );
         let a = Vector::<D>::from_fn(|a, _| f[a]) / mass[i] + params.g;
         stats.record(a.norm_squared());
         *a_i = a;
+        if SHIFT {
+            let v = Vector::<D>::from_fn(|a, _| packed[i].v[a]);
+            s_c[k] = lanes.shift(rs, &v);
+        }
     }
     stats
 }
@@ -227,10 +345,18 @@ fn force_chunk<
 /// [`force_chunk`] compiled for AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn force_chunk_avx2<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
+fn force_chunk_avx2<
+    K: Kernel<D>,
+    const D: usize,
+    const PAIRWISE: bool,
+    const VISCOUS: bool,
+    const SHIFT: bool,
+>(
     args: ForceChunk<'_, '_, K, D>,
+    rs: &RunShift,
+    s_c: &mut [Vector<D>],
 ) -> ForceStats {
-    force_chunk::<K, D, PAIRWISE, VISCOUS, true>(args)
+    force_chunk::<K, D, PAIRWISE, VISCOUS, SHIFT, true>(args, rs, s_c)
 }
 
 /// Σ_j over the row of particle `i` of the pressure, viscous and pair-wise pair forces, in
@@ -252,8 +378,41 @@ pub(crate) fn pair_sum<
     k_cos: f64,
     tiny: f64,
 ) -> [f64; D] {
+    let mut unused = ShiftLanes::<D>::default();
+    pair_sum_with::<K, D, PAIRWISE, VISCOUS, false, WIDE>(
+        kernel,
+        params,
+        packed,
+        i,
+        row,
+        k_cos,
+        tiny,
+        &mut unused,
+    )
+}
+
+/// [`pair_sum`], and with `SHIFT` the row's particle-shifting sums into `lanes`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn pair_sum_with<
+    K: Kernel<D>,
+    const D: usize,
+    const PAIRWISE: bool,
+    const VISCOUS: bool,
+    const SHIFT: bool,
+    const WIDE: bool,
+>(
+    kernel: &K,
+    params: &ForceParams<'_, D>,
+    packed: &[PackedParticle<D>],
+    i: usize,
+    row: &[u32],
+    k_cos: f64,
+    tiny: f64,
+    lanes: &mut ShiftLanes<D>,
+) -> [f64; D] {
     let me = &packed[i];
-    let table = me.phase * MAX_PHASES;
+    let table = me.phase as usize * MAX_PHASES;
     // Fixed-size rows of the pair tables, indexed by the neighbour's phase masked to the
     // table width (phases are validated to be < MAX_PHASES, a power of two): no bounds test.
     let ctx = BlockCtx {
@@ -270,12 +429,12 @@ pub(crate) fn pair_sum<
     let rest = blocks.remainder();
     for blk in blocks {
         let js: [usize; LANES] = std::array::from_fn(|l| blk[l] as usize);
-        block::<K, D, PAIRWISE, VISCOUS, WIDE>(&ctx, &js, &mut acc);
+        block::<K, D, PAIRWISE, VISCOUS, SHIFT, WIDE>(&ctx, &js, &mut acc, lanes);
     }
     if !rest.is_empty() {
         let js: [usize; LANES] =
             std::array::from_fn(|l| if l < rest.len() { rest[l] as usize } else { i });
-        block::<K, D, PAIRWISE, VISCOUS, WIDE>(&ctx, &js, &mut acc);
+        block::<K, D, PAIRWISE, VISCOUS, SHIFT, WIDE>(&ctx, &js, &mut acc, lanes);
     }
     std::array::from_fn(|a| (acc[a][0] + acc[a][1]) + (acc[a][2] + acc[a][3]))
 }
@@ -308,54 +467,78 @@ fn block<
     const D: usize,
     const PAIRWISE: bool,
     const VISCOUS: bool,
+    const SHIFT: bool,
     const WIDE: bool,
 >(
     ctx: &BlockCtx<'_, K, D>,
     js: &[usize; LANES],
     acc: &mut [[f64; LANES]; D],
+    lanes: &mut ShiftLanes<D>,
 ) {
     if PAIRWISE {
-        pair_block::<K, D, PAIRWISE, VISCOUS>(ctx, js, acc);
+        pair_block::<K, D, PAIRWISE, VISCOUS, SHIFT>(ctx, js, acc, lanes);
         return;
     }
     #[cfg(target_arch = "x86_64")]
     if WIDE {
         // SAFETY: `WIDE` is only set in the AVX2 twin, which runs only where `super::avx2`
         // detected AVX2 at run time: the one precondition of this function.
-        unsafe { pair_block_avx2::<K, D, PAIRWISE, VISCOUS>(ctx, js, acc) };
+        unsafe { pair_block_avx2::<K, D, PAIRWISE, VISCOUS, SHIFT>(ctx, js, acc, lanes) };
         return;
     }
-    pair_block_base::<K, D, PAIRWISE, VISCOUS>(ctx, js, acc);
+    pair_block_base::<K, D, PAIRWISE, VISCOUS, SHIFT>(ctx, js, acc, lanes);
 }
 
 /// [`pair_block`] out of line, baseline x86-64 (or other target) code.
 #[inline(never)]
-fn pair_block_base<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
+fn pair_block_base<
+    K: Kernel<D>,
+    const D: usize,
+    const PAIRWISE: bool,
+    const VISCOUS: bool,
+    const SHIFT: bool,
+>(
     ctx: &BlockCtx<'_, K, D>,
     js: &[usize; LANES],
     acc: &mut [[f64; LANES]; D],
+    lanes: &mut ShiftLanes<D>,
 ) {
-    pair_block::<K, D, PAIRWISE, VISCOUS>(ctx, js, acc);
+    pair_block::<K, D, PAIRWISE, VISCOUS, SHIFT>(ctx, js, acc, lanes);
 }
 
 /// [`pair_block`] out of line, compiled for AVX2 (same results bitwise: no FMA contraction).
 #[cfg(target_arch = "x86_64")]
 #[inline(never)]
 #[target_feature(enable = "avx2")]
-fn pair_block_avx2<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
+fn pair_block_avx2<
+    K: Kernel<D>,
+    const D: usize,
+    const PAIRWISE: bool,
+    const VISCOUS: bool,
+    const SHIFT: bool,
+>(
     ctx: &BlockCtx<'_, K, D>,
     js: &[usize; LANES],
     acc: &mut [[f64; LANES]; D],
+    lanes: &mut ShiftLanes<D>,
 ) {
-    pair_block::<K, D, PAIRWISE, VISCOUS>(ctx, js, acc);
+    pair_block::<K, D, PAIRWISE, VISCOUS, SHIFT>(ctx, js, acc, lanes);
 }
 
-/// One block of [`LANES`] pairs: gather, then lane-wise arithmetic into `acc`.
+/// One block of [`LANES`] pairs: gather, then lane-wise arithmetic into `acc` (and with
+/// `SHIFT` the shifting sums into `lanes`, with the same F(r) and r_ij).
 #[inline(always)]
-fn pair_block<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS: bool>(
+fn pair_block<
+    K: Kernel<D>,
+    const D: usize,
+    const PAIRWISE: bool,
+    const VISCOUS: bool,
+    const SHIFT: bool,
+>(
     ctx: &BlockCtx<'_, K, D>,
     js: &[usize; LANES],
     acc: &mut [[f64; LANES]; D],
+    lanes: &mut ShiftLanes<D>,
 ) {
     let BlockCtx {
         kernel,
@@ -372,6 +555,8 @@ fn pair_block<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS:
     let mut nj = [0.0f64; LANES];
     let mut sc = [0.0f64; LANES];
     let mut vc = [0.0f64; LANES];
+    let mut sn = [0.0f64; LANES];
+    let mut other = [0.0f64; LANES];
     for l in 0..LANES {
         let q = &packed[js[l]];
         for a in 0..D {
@@ -383,10 +568,15 @@ fn pair_block<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS:
         pj[l] = q.p_over_n2;
         if VISCOUS {
             nj[l] = q.inv_n;
-            vc[l] = v_row[q.phase & (MAX_PHASES - 1)];
+            vc[l] = v_row[q.phase as usize & (MAX_PHASES - 1)];
         }
         if PAIRWISE {
-            sc[l] = s_row[q.phase & (MAX_PHASES - 1)];
+            sc[l] = s_row[q.phase as usize & (MAX_PHASES - 1)];
+        }
+        if SHIFT {
+            sn[l] = q.shift_inv_n;
+            // 1 for a particle of the other fluid, 0 for the same fluid or a solid.
+            other[l] = f64::from(u8::from((q.tag != me.tag) & (q.tag != SOLID_TAG)));
         }
     }
     for l in 0..LANES {
@@ -412,6 +602,9 @@ fn pair_block<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCOUS:
             for a in 0..D {
                 acc[a][l] += dv[a][l] * cv;
             }
+        }
+        if SHIFT {
+            lanes.add(l, &d, fw * sn[l], other[l]);
         }
     }
 }

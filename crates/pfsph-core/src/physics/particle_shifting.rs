@@ -49,6 +49,13 @@
 //! does not carry particles across the interface that the pair-wise forces hold. Velocities
 //! are not corrected for the shift (Lind et al.'s Taylor correction is first order in δr,
 //! which is of order A |v| Δt ∇C h ≪ |v| Δt); mass and momentum are unchanged by it.
+//!
+//! The solver accumulates the row sums in its force pass, which already has r_ij, F(r_ij)
+//! and the neighbour's record (`momentum::accelerations_packed_shifted`; the pass costs
+//! about 7 % more on the drainage micromodel, against 24–43 % for the separate pass,
+//! docs/benchmarks.md). [`run_shifts`] is the separate pass, kept as its oracle and for the
+//! other force loops; both fill [`ShiftLanes`] with the same arithmetic in the same order
+//! and give bitwise the same shifts.
 
 use super::{CHUNK, LANES};
 use crate::kernel::Kernel;
@@ -181,6 +188,90 @@ impl<const D: usize> Default for ShiftPoint<D> {
 /// [`ShiftPoint::tag`] of a solid particle.
 pub const SOLID_TAG: u32 = u32::MAX;
 
+/// The constants of an in-run shift (see [`run_shifts`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunShift {
+    /// A h Δt (m·s): the shift is `coef` |v_i| ∇C_i.
+    pub coef: f64,
+    /// 1/λ̂ (m²): the largest `coef` |v_i| (the step that removes the stiffest lattice mode).
+    pub cap: f64,
+    /// Largest shift length (m).
+    pub max_shift: f64,
+}
+
+/// Lane accumulators of one row of an in-run shift: ∇C, the other fluid's part of it (the
+/// interface normal), and the number of the other fluid's neighbours. [`run_shifts`] and the
+/// force pass it is fused into (`momentum::accelerations_packed` with a shift) fill them
+/// with the same arithmetic in the same order, so their shifts are bitwise equal.
+#[derive(Debug, Clone, Copy)]
+pub struct ShiftLanes<const D: usize> {
+    /// Σ_j F(r_ij) r_ij / n_j, lane-wise.
+    pub g: [[f64; LANES]; D],
+    /// The same over the other fluid's neighbours.
+    pub normal: [[f64; LANES]; D],
+    /// Count of the other fluid's neighbours.
+    pub others: [f64; LANES],
+}
+
+impl RunShift {
+    /// No shift (the constants of a pass without one).
+    pub const OFF: RunShift = RunShift {
+        coef: 0.0,
+        cap: 0.0,
+        max_shift: 0.0,
+    };
+}
+
+impl<const D: usize> Default for ShiftLanes<D> {
+    fn default() -> Self {
+        Self {
+            g: [[0.0; LANES]; D],
+            normal: [[0.0; LANES]; D],
+            others: [0.0; LANES],
+        }
+    }
+}
+
+impl<const D: usize> ShiftLanes<D> {
+    /// Add lane `l`'s pair: `d` = r_i − r_j, `w` = F(r_ij)/n_j, `other` 1 for a particle of
+    /// the other fluid and 0 otherwise.
+    #[inline(always)]
+    pub fn add(&mut self, l: usize, d: &[[f64; LANES]; D], w: f64, other: f64) {
+        let wo = w * other;
+        for a in 0..D {
+            self.g[a][l] += d[a][l] * w;
+            self.normal[a][l] += d[a][l] * wo;
+        }
+        self.others[l] += other;
+    }
+
+    /// The shift of a free fluid particle moving at `v` whose row filled these lanes:
+    /// −min(coef |v|, cap) ∇C, less its interface-normal part where the row saw the other
+    /// fluid, at most `max_shift` long.
+    #[inline(always)]
+    pub fn shift(&self, rs: &RunShift, v: &Vector<D>) -> Vector<D> {
+        let step = (rs.coef * v.norm()).min(rs.cap);
+        if step <= 0.0 {
+            return Vector::<D>::zeros();
+        }
+        let sum = |acc: &[f64; LANES]| (acc[0] + acc[1]) + (acc[2] + acc[3]);
+        let mut ds = Vector::<D>::from_fn(|a, _| -step * sum(&self.g[a]));
+        if sum(&self.others) > 0.0 {
+            let n = Vector::<D>::from_fn(|a, _| sum(&self.normal[a]));
+            let len = n.norm();
+            if len > 0.0 {
+                let nh = n / len;
+                ds -= nh * ds.dot(&nh);
+            }
+        }
+        let len = ds.norm();
+        if len > rs.max_shift {
+            ds *= rs.max_shift / len;
+        }
+        ds
+    }
+}
+
 impl<const D: usize> ShiftPoint<D> {
     /// Pack a particle.
     #[inline(always)]
@@ -197,13 +288,18 @@ impl<const D: usize> ShiftPoint<D> {
     }
 }
 
-/// In-run shift δr_i = −min(`coef` |v_i|, `cap`) ∇C_i (`coef` = A h Δt in m·s, `cap` = 1/λ̂
-/// in m²) of every owned free fluid particle (`kind[i]` = fluid; `vel` and `kind` over the
-/// owned particles, `points` over owned particles and ghosts) into `shift` (zero for solids
-/// and buffers), its interface-normal part removed where the particle sees the other fluid,
-/// each at most `max_shift` (m) long. Returns the largest shift length (m). The row sums run
-/// in blocks of [`LANES`] neighbours like the force pass (`simd`: the AVX2 twin where the
-/// CPU has it; the same results bitwise).
+/// In-run shift δr_i = −min(`rs.coef` |v_i|, `rs.cap`) ∇C_i ([`RunShift`]) of every owned
+/// free fluid particle (`kind[i]` = fluid; `vel` and `kind` over the owned particles,
+/// `points` over owned particles and ghosts) into `shift` (zero for solids and buffers), its
+/// interface-normal part removed where the particle sees the other fluid, each at most
+/// `rs.max_shift` (m) long. Returns the largest shift length (m). The row sums run in blocks
+/// of [`LANES`] neighbours like the force pass (`simd`: the AVX2 twin where the CPU has it;
+/// the same results bitwise).
+///
+/// This separate pass is the oracle of the fused one the solver runs
+/// (`momentum::accelerations_packed_shifted`, which accumulates the same sums in the force
+/// pass's pair loop and gives bitwise the same shifts): it is kept for scenes run with
+/// another force loop (`PassOptions::force_loop`) and as the test reference.
 #[allow(clippy::too_many_arguments)]
 pub fn run_shifts<K: Kernel<D>, const D: usize>(
     kernel: &K,
@@ -211,9 +307,7 @@ pub fn run_shifts<K: Kernel<D>, const D: usize>(
     vel: &[Vector<D>],
     kind: &[Kind],
     list: &NeighbourList,
-    coef: f64,
-    cap: f64,
-    max_shift: f64,
+    rs: &RunShift,
     simd: bool,
     shift: &mut [Vector<D>],
 ) -> f64 {
@@ -224,9 +318,7 @@ pub fn run_shifts<K: Kernel<D>, const D: usize>(
         vel,
         kind,
         list,
-        coef,
-        cap,
-        max_shift,
+        rs,
     };
     shift
         .par_chunks_mut(CHUNK)
@@ -251,9 +343,7 @@ struct ShiftArgs<'a, K, const D: usize> {
     vel: &'a [Vector<D>],
     kind: &'a [Kind],
     list: &'a NeighbourList,
-    coef: f64,
-    cap: f64,
-    max_shift: f64,
+    rs: &'a RunShift,
 }
 
 /// [`shift_chunk`] compiled for AVX2.
@@ -267,13 +357,6 @@ fn shift_chunk_avx2<K: Kernel<D>, const D: usize>(
     shift_chunk::<K, D, true>(args, i0, s_c)
 }
 
-/// Lane accumulators of one row: ∇C, the other fluid's part of it, and its count.
-type ShiftAcc<'a, const D: usize> = (
-    &'a mut [[f64; LANES]; D],
-    &'a mut [[f64; LANES]; D],
-    &'a mut [f64; LANES],
-);
-
 /// One block of [`LANES`] neighbours `js` of `me`: gather, then lane-wise arithmetic.
 #[inline(always)]
 fn shift_block<K: Kernel<D>, const D: usize>(
@@ -282,7 +365,7 @@ fn shift_block<K: Kernel<D>, const D: usize>(
     me: &ShiftPoint<D>,
     js: &[usize; LANES],
     tiny: f64,
-    (g, normal, others): &mut ShiftAcc<'_, D>,
+    lanes: &mut ShiftLanes<D>,
 ) {
     let mut d = [[0.0f64; LANES]; D];
     let mut inv_n = [0.0f64; LANES];
@@ -304,12 +387,7 @@ fn shift_block<K: Kernel<D>, const D: usize>(
         let r = r2.sqrt();
         let inv_r = 1.0 / if r > tiny { r } else { tiny };
         let w = kernel.dw_dr(r) * inv_r * inv_n[l];
-        let wo = w * other[l];
-        for a in 0..D {
-            g[a][l] += d[a][l] * w;
-            normal[a][l] += d[a][l] * wo;
-        }
-        others[l] += other[l];
+        lanes.add(l, &d, w, other[l]);
     }
 }
 
@@ -325,45 +403,24 @@ fn shift_chunk<K: Kernel<D>, const D: usize, const WIDE: bool>(
     for (k, s) in s_c.iter_mut().enumerate() {
         let i = i0 + k;
         *s = Vector::<D>::zeros();
-        if args.kind[i] != Kind::Fluid {
-            continue;
-        }
-        let step = (args.coef * args.vel[i].norm()).min(args.cap);
-        if step <= 0.0 {
+        if args.kind[i] != Kind::Fluid || args.rs.coef * args.vel[i].norm() <= 0.0 {
             continue;
         }
         let me = &args.points[i];
-        // Lane accumulators of ∇C, of the other fluid's part of it, and of its count.
-        let mut g = [[0.0f64; LANES]; D];
-        let mut normal = [[0.0f64; LANES]; D];
-        let mut others = [0.0f64; LANES];
+        let mut lanes = ShiftLanes::<D>::default();
         let row = args.list.row(i);
         let blocks = row.chunks_exact(LANES);
         let rest = blocks.remainder();
-        let mut acc = (&mut g, &mut normal, &mut others);
         for blk in blocks {
             let js = std::array::from_fn(|l| blk[l] as usize);
-            shift_block(args.kernel, args.points, me, &js, tiny, &mut acc);
+            shift_block(args.kernel, args.points, me, &js, tiny, &mut lanes);
         }
         if !rest.is_empty() {
             // Pad with the particle itself: d = 0 adds nothing.
             let js = std::array::from_fn(|l| if l < rest.len() { rest[l] as usize } else { i });
-            shift_block(args.kernel, args.points, me, &js, tiny, &mut acc);
+            shift_block(args.kernel, args.points, me, &js, tiny, &mut lanes);
         }
-        let sum = |acc: &[f64; LANES]| (acc[0] + acc[1]) + (acc[2] + acc[3]);
-        let mut ds = Vector::<D>::from_fn(|a, _| -step * sum(&g[a]));
-        if sum(&others) > 0.0 {
-            let n = Vector::<D>::from_fn(|a, _| sum(&normal[a]));
-            let len = n.norm();
-            if len > 0.0 {
-                let nh = n / len;
-                ds -= nh * ds.dot(&nh);
-            }
-        }
-        let len = ds.norm();
-        if len > args.max_shift {
-            ds *= args.max_shift / len;
-        }
+        let ds = lanes.shift(args.rs, &args.vel[i]);
         largest = largest.max(ds.norm());
         *s = ds;
     }
@@ -446,9 +503,12 @@ mod tests {
                 .map(|(x, &ph)| ShiftPoint::new(x, 1.0 / n0, ph, Kind::Fluid))
                 .collect();
             let mut shift = vec![Vector::<2>::zeros(); pos.len()];
-            run_shifts(
-                &kernel, &points, &vel, &kind, &list, coef, cap, max_shift, simd, &mut shift,
-            );
+            let rs = RunShift {
+                coef,
+                cap,
+                max_shift,
+            };
+            run_shifts(&kernel, &points, &vel, &kind, &list, &rs, simd, &mut shift);
             shift
         };
         // The AVX2 twin gives bitwise the same shifts as the baseline code.
