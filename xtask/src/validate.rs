@@ -20,10 +20,12 @@
 //! same micromodel; `--rows N` widens the micromodel to N whole posts across (N + 1
 //! channels); `--reynolds R` replaces the tier's target Reynolds number (the viscosities
 //! scale as 1/√R where the Reynolds bound sets them); `--dx X` replaces the particle spacing
-//! (m), for a resolution study of the same micromodel; `--shifting A` runs every point with
-//! particle shifting during the run (`[shifting] coefficient = A`, Lind et al. 2012). A point
-//! the density guard stops is rerun ([`Tier::retries`]): first at the same viscosities with
-//! shifting ([`RETRY_SHIFTING`]), then with both viscosities doubled; the report marks it.
+//! (m), for a resolution study of the same micromodel; `--shifting A` sets the coefficient of
+//! particle shifting during the run at every point (`[shifting] coefficient = A`, Lind et
+//! al. 2012; default [`DEFAULT_SHIFTING`], `--shifting 0` turns it off, which reproduces the
+//! records made before it was the default). A point the density guard stops is rerun
+//! ([`Tier::retries`]): without shifting first at the same viscosities with shifting
+//! ([`RETRY_SHIFTING`]), then with both viscosities doubled; the report marks it.
 
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
@@ -54,9 +56,9 @@ pub struct Tier {
     /// the Reynolds number falls below the target there.
     pub ohnesorge_min: f64,
     /// How many times a point whose run stopped on the density guard is rerun (the ladder
-    /// of [`attempt_plan`]): first at the same viscosities with particle shifting during the
-    /// run, then with both viscosities doubled (Ca and M kept; the Reynolds number falls
-    /// 4-fold, the steps double). Measured (docs/validation.md): on the third disorder seed
+    /// of [`attempt_plan`]): with both viscosities doubled (Ca and M kept; the Reynolds
+    /// number falls 4-fold, the steps double), and where the first attempt ran without
+    /// shifting (`--shifting 0`), first at the same viscosities with particle shifting. Measured (docs/validation.md): on the third disorder seed
     /// the lightly damped water behind the last posts grows a velocity noise of 15-20 × the
     /// injection velocity and stops 5 of 12 quick points, at particle-scale acoustic Reynolds
     /// numbers ρch/μ_w = 690-1410; with the viscosities doubled they run, and with shifting
@@ -65,6 +67,10 @@ pub struct Tier {
     /// Shifting coefficient A of every point's first attempt (0: none; `--shifting A`).
     pub shifting: f64,
 }
+
+/// Shifting coefficient of every point's first attempt unless `--shifting` says otherwise
+/// (the `[shifting]` of both tiers' templates; docs/validation.md, "Shifting by default").
+pub const DEFAULT_SHIFTING: f64 = 1.0;
 
 /// Shifting coefficient of a retry when the first attempt had none.
 pub const RETRY_SHIFTING: f64 = 1.0;
@@ -121,7 +127,7 @@ fn quick() -> Tier {
         reynolds: 5.0,
         ohnesorge_min: 0.025,
         retries: 2,
-        shifting: 0.0,
+        shifting: DEFAULT_SHIFTING,
     }
 }
 
@@ -134,7 +140,7 @@ fn full() -> Tier {
         reynolds: 2.0,
         ohnesorge_min: 0.025,
         retries: 2,
-        shifting: 0.0,
+        shifting: DEFAULT_SHIFTING,
     }
 }
 
@@ -268,8 +274,8 @@ fn whole_number(args: &[String], key: &str, min: u32, expected: &str) -> Result<
 
 /// The scenes of a point's attempts (the ladder of [`attempt_plan`]) and the first
 /// attempt's cost. Viscosities × f: μ ∝ 1/√Re on the Reynolds bound, ∝ Oh on the floor, so
-/// an attempt at f runs at Re/f² and Oh_min·f; a shifting coefficient A > 0 adds
-/// `[shifting] coefficient = A`.
+/// an attempt at f runs at Re/f² and Oh_min·f; its shifting coefficient A replaces the
+/// template's `[shifting]` (A = 0 removes it).
 fn attempt_scenes(
     template: &toml::Table,
     tier: &Tier,
@@ -287,6 +293,8 @@ fn attempt_scenes(
             let mut table = toml::Table::new();
             table.insert("coefficient".into(), toml::Value::Float(a));
             t.insert("shifting".into(), toml::Value::Table(table));
+        } else {
+            t.remove("shifting");
         }
         let (scene, c) = point_scene(
             &t,
@@ -324,7 +332,7 @@ pub fn run(args: &[String]) -> Result<()> {
     if let Some(r) = arg_value(args, "--reynolds") {
         tier.reynolds = parse_reynolds(r)?;
     }
-    // `--shifting A`: particle shifting during the run at every point.
+    // `--shifting A`: particle shifting during the run at every point (0: none).
     if let Some(a) = arg_value(args, "--shifting") {
         tier.shifting = checked_number(
             "--shifting",
@@ -849,7 +857,30 @@ mod tests {
         );
         assert_eq!(attempt_plan(0, 0.0), vec![(1.0, 0.0)]);
         let t = template();
-        let tier = quick();
+        let tier = Tier {
+            shifting: 0.0,
+            ..quick()
+        };
+        // The default: every attempt shifts, the first at the requested viscosities, and
+        // the template's own `[shifting]` is what `--shifting 0` removes.
+        assert_eq!(quick().shifting, DEFAULT_SHIFTING);
+        assert_eq!(
+            shifting_of(&toml::to_string(&t).unwrap()),
+            Some(DEFAULT_SHIFTING)
+        );
+        let (default, _) = attempt_scenes(&t, &quick(), 1.0, -1.0).unwrap();
+        let plan: Vec<_> = default
+            .iter()
+            .map(|a| (a.viscosity, shifting_of(&a.scene)))
+            .collect();
+        assert_eq!(
+            plan,
+            vec![
+                (1.0, Some(DEFAULT_SHIFTING)),
+                (2.0, Some(DEFAULT_SHIFTING)),
+                (4.0, Some(DEFAULT_SHIFTING))
+            ]
+        );
         for (log_ca, mu_w) in [(-1.0, 8.944_271_9e-4), (-2.5, 5.0e-4)] {
             let (attempts, _) = attempt_scenes(&t, &tier, 1.0, log_ca).unwrap();
             assert_eq!(attempts.len(), 3);
