@@ -24,8 +24,9 @@
 //! particle shifting during the run at every point (`[shifting] coefficient = A`, Lind et
 //! al. 2012; default [`DEFAULT_SHIFTING`], `--shifting 0` turns it off, which reproduces the
 //! records made before it was the default). A point the density guard stops is rerun
-//! ([`Tier::retries`]): without shifting first at the same viscosities with shifting
-//! ([`RETRY_SHIFTING`]), then with both viscosities doubled; the report marks it.
+//! ([`Tier::retries`]) with both viscosities doubled; one that ran without shifting is
+//! first rerun at the same viscosities with shifting ([`RETRY_SHIFTING`]). The report
+//! marks it.
 
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
@@ -58,7 +59,8 @@ pub struct Tier {
     /// How many times a point whose run stopped on the density guard is rerun (the ladder
     /// of [`attempt_plan`]): with both viscosities doubled (Ca and M kept; the Reynolds
     /// number falls 4-fold, the steps double), and where the first attempt ran without
-    /// shifting (`--shifting 0`), first at the same viscosities with particle shifting. Measured (docs/validation.md): on the third disorder seed
+    /// shifting (`--shifting 0`), first at the same viscosities with particle shifting.
+    /// Measured (docs/validation.md): on the third disorder seed
     /// the lightly damped water behind the last posts grows a velocity noise of 15-20 × the
     /// injection velocity and stops 5 of 12 quick points, at particle-scale acoustic Reynolds
     /// numbers ρch/μ_w = 690-1410; with the viscosities doubled they run, and with shifting
@@ -248,6 +250,18 @@ fn parse_reynolds(s: &str) -> Result<f64> {
     )
 }
 
+/// The shifting coefficient of `--shifting`: finite, in [0, `MAX_SHIFTING`] (the solver's
+/// bound).
+fn parse_shifting(s: &str) -> Result<f64> {
+    let max = pfsph_core::solver::MAX_SHIFTING;
+    checked_number(
+        "--shifting",
+        s,
+        |a| (0.0..=max).contains(&a),
+        &format!("a shifting coefficient in [0, {max}]"),
+    )
+}
+
 /// The particle spacing of `--dx` (m): finite, positive, and at most half the throat (a
 /// throat needs two particles across to be open at all).
 fn parse_dx(s: &str, throat: f64) -> Result<f64> {
@@ -334,12 +348,7 @@ pub fn run(args: &[String]) -> Result<()> {
     }
     // `--shifting A`: particle shifting during the run at every point (0: none).
     if let Some(a) = arg_value(args, "--shifting") {
-        tier.shifting = checked_number(
-            "--shifting",
-            a,
-            |a| (0.0..=10.0).contains(&a),
-            "a shifting coefficient in [0, 10]",
-        )?;
+        tier.shifting = parse_shifting(a)?;
     }
     let seed = whole_number(args, "--seed", 0, "a non-negative integer")?;
     let out = arg_value(args, "--out")
@@ -928,12 +937,20 @@ mod tests {
     /// the viscosities 4-fold where the Reynolds bound sets them (M = 10, Ca = 0.1: μ_w from
     /// 8.944e-4 to 3.578e-3 Pa·s), Ca and M kept.
     #[test]
-    fn reynolds_and_dx_options_are_checked_and_a_lower_target_raises_the_viscosities() {
+    fn reynolds_shifting_and_dx_options_are_checked_and_a_lower_target_raises_the_viscosities() {
         assert_eq!(parse_reynolds("0.25").unwrap(), 0.25);
         for bad in ["0", "-1", "nan", "1e3", "x"] {
             assert_eq!(
                 parse_reynolds(bad).unwrap_err().to_string(),
                 format!("--reynolds `{bad}`: expected a Reynolds number in (0, 100]")
+            );
+        }
+        assert_eq!(parse_shifting("0").unwrap(), 0.0);
+        assert_eq!(parse_shifting("10").unwrap(), 10.0);
+        for bad in ["-0.5", "10.5", "nan", "inf", "A"] {
+            assert_eq!(
+                parse_shifting(bad).unwrap_err().to_string(),
+                format!("--shifting `{bad}`: expected a shifting coefficient in [0, 10]")
             );
         }
         assert_eq!(parse_dx("2.5e-6", 2e-5).unwrap(), 2.5e-6);
