@@ -52,7 +52,7 @@
 //!
 //! The solver accumulates the row sums in its force pass, which already has r_ij, F(r_ij)
 //! and the neighbour's record (`momentum::accelerations_packed_shifted`; the pass costs
-//! about 7 % more on the drainage micromodel, against 24–43 % for the separate pass,
+//! 7–13 % more on the drainage micromodel, against 24–48 % for the separate pass,
 //! docs/benchmarks.md). [`run_shifts`] is the separate pass, kept as its oracle and for the
 //! other force loops; both fill [`ShiftLanes`] with the same arithmetic in the same order
 //! and give bitwise the same shifts.
