@@ -52,6 +52,7 @@ fn pass<const PAIRWISE: bool, const VISCOUS: bool>(
         &p.mass,
         s.neighbour_list(),
         acc,
+        None,
         simd,
     )
 }

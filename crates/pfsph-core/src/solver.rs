@@ -24,7 +24,7 @@ use crate::particles::{Kind, Particles, Vector};
 use crate::phases::{MAX_PHASES, PhaseTable};
 use crate::physics::momentum::{
     ForceInputs, ForceParams, ForceStats, PackedParticle, accelerations, accelerations_generic,
-    accelerations_packed, accelerations_packed_shifted,
+    accelerations_packed,
 };
 use crate::physics::number_density::{
     density_and_neighbours, density_and_neighbours_branchy, density_and_neighbours_simd,
@@ -1198,38 +1198,21 @@ impl<const D: usize> Solver<D> {
             let packed = &self.packed;
             let simd = self.options.simd;
             let fused = run_shift.filter(|_| self.options.fused_shift);
-            self.force_stats = if let Some(rs) = &fused {
-                shift_done = true;
-                let shift = &mut self.shift;
-                match (pairwise, viscous) {
-                    (true, true) => accelerations_packed_shifted::<K, D, true, true>(
-                        &kernel, &params, packed, kind, mass, list, acc, rs, shift, simd,
-                    ),
-                    (true, false) => accelerations_packed_shifted::<K, D, true, false>(
-                        &kernel, &params, packed, kind, mass, list, acc, rs, shift, simd,
-                    ),
-                    (false, true) => accelerations_packed_shifted::<K, D, false, true>(
-                        &kernel, &params, packed, kind, mass, list, acc, rs, shift, simd,
-                    ),
-                    (false, false) => accelerations_packed_shifted::<K, D, false, false>(
-                        &kernel, &params, packed, kind, mass, list, acc, rs, shift, simd,
-                    ),
-                }
-            } else {
-                match (pairwise, viscous) {
-                    (true, true) => accelerations_packed::<K, D, true, true>(
-                        &kernel, &params, packed, kind, mass, list, acc, simd,
-                    ),
-                    (true, false) => accelerations_packed::<K, D, true, false>(
-                        &kernel, &params, packed, kind, mass, list, acc, simd,
-                    ),
-                    (false, true) => accelerations_packed::<K, D, false, true>(
-                        &kernel, &params, packed, kind, mass, list, acc, simd,
-                    ),
-                    (false, false) => accelerations_packed::<K, D, false, false>(
-                        &kernel, &params, packed, kind, mass, list, acc, simd,
-                    ),
-                }
+            shift_done = fused.is_some();
+            let shift = fused.as_ref().map(|rs| (rs, &mut self.shift[..]));
+            self.force_stats = match (pairwise, viscous) {
+                (true, true) => accelerations_packed::<K, D, true, true>(
+                    &kernel, &params, packed, kind, mass, list, acc, shift, simd,
+                ),
+                (true, false) => accelerations_packed::<K, D, true, false>(
+                    &kernel, &params, packed, kind, mass, list, acc, shift, simd,
+                ),
+                (false, true) => accelerations_packed::<K, D, false, true>(
+                    &kernel, &params, packed, kind, mass, list, acc, shift, simd,
+                ),
+                (false, false) => accelerations_packed::<K, D, false, false>(
+                    &kernel, &params, packed, kind, mass, list, acc, shift, simd,
+                ),
             };
         } else {
             // P/n² and 1/n over all particles, separate arrays.

@@ -59,7 +59,7 @@ pub struct PassOptions {
     /// bitwise; `false` keeps the baseline x86-64 code).
     pub simd: bool,
     /// With particle shifting on and the blocked force loop: accumulate the shift in the
-    /// force pass ([`momentum::accelerations_packed_shifted`]; `false`: the separate pass
+    /// force pass ([`momentum::accelerations_packed`] with a shift; `false`: the separate pass
     /// [`particle_shifting::run_shifts`], which the other force loops always use). Same
     /// shifts bitwise.
     pub fused_shift: bool,

@@ -95,7 +95,7 @@ impl ForceStats {
 
 /// The force inputs of one particle, packed so that a neighbour's data is one cache line
 /// (2D: 64 bytes), with what the fused particle-shifting sums read
-/// ([`accelerations_packed_shifted`]).
+/// ([`accelerations_packed`] with a shift).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C, align(32))]
 pub struct PackedParticle<const D: usize> {
@@ -159,6 +159,18 @@ impl<const D: usize> PackedParticle<D> {
 /// Accelerations of the owned fluid particles into `acc` (kinematic particles get zero),
 /// from the packed inputs of all particles (owned and ghosts); `kind` and `mass` cover at
 /// least the owned particles. The solver's loop (see the module documentation).
+///
+/// With `shift` = `Some((rs, out))`, also the in-run particle shift of every owned free
+/// fluid particle into `out` (same length as `acc`), fused into the pair loop: the force
+/// pass already has r_ij, F(r_ij) and the neighbour's record, so the shift costs the
+/// accumulation of Σ F r_ij / n_j and of its other-fluid part per pair
+/// ([`ShiftLanes::add`]). The shifts are bitwise those of the separate pass
+/// [`super::particle_shifting::run_shifts`] (same arithmetic, same order: its test oracle).
+/// The two cases are separate monomorphisations: without a shift the loop is the one it
+/// was.
+///
+/// # Panics
+/// If `out` and `acc` differ in length.
 #[allow(clippy::too_many_arguments)]
 pub fn accelerations_packed<
     K: Kernel<D>,
@@ -173,60 +185,22 @@ pub fn accelerations_packed<
     mass: &[f64],
     list: &NeighbourList,
     acc: &mut [Vector<D>],
+    shift: Option<(&RunShift, &mut [Vector<D>])>,
     simd: bool,
 ) -> ForceStats {
-    packed_pass::<K, D, PAIRWISE, VISCOUS, false>(
-        kernel,
-        params,
-        packed,
-        kind,
-        mass,
-        list,
-        acc,
-        (&RunShift::OFF, &mut []),
-        simd,
-    )
-}
-
-/// [`accelerations_packed`] with the in-run particle shift of every owned free fluid
-/// particle into `shift` (same length as `acc`), fused into the pair loop: the force pass
-/// already has r_ij, F(r_ij) and the neighbour's record, so the shift costs the
-/// accumulation of Σ F r_ij / n_j and of its other-fluid part per pair
-/// ([`ShiftLanes::add`]). The shifts are bitwise those of the separate pass
-/// [`super::particle_shifting::run_shifts`] (same arithmetic, same order: its test oracle).
-///
-/// # Panics
-/// If `shift` and `acc` differ in length.
-#[allow(clippy::too_many_arguments)]
-pub fn accelerations_packed_shifted<
-    K: Kernel<D>,
-    const D: usize,
-    const PAIRWISE: bool,
-    const VISCOUS: bool,
->(
-    kernel: &K,
-    params: &ForceParams<'_, D>,
-    packed: &[PackedParticle<D>],
-    kind: &[Kind],
-    mass: &[f64],
-    list: &NeighbourList,
-    acc: &mut [Vector<D>],
-    rs: &RunShift,
-    shift: &mut [Vector<D>],
-    simd: bool,
-) -> ForceStats {
-    assert_eq!(shift.len(), acc.len(), "one shift per acceleration");
-    packed_pass::<K, D, PAIRWISE, VISCOUS, true>(
-        kernel,
-        params,
-        packed,
-        kind,
-        mass,
-        list,
-        acc,
-        (rs, shift),
-        simd,
-    )
+    let args = (kernel, params, packed, kind, mass, list);
+    match shift {
+        Some((rs, out)) => {
+            assert_eq!(out.len(), acc.len(), "one shift per acceleration");
+            packed_pass::<K, D, PAIRWISE, VISCOUS, true>(args, acc, (rs, out), simd)
+        }
+        None => packed_pass::<K, D, PAIRWISE, VISCOUS, false>(
+            args,
+            acc,
+            (&RunShift::OFF, &mut []),
+            simd,
+        ),
+    }
 }
 
 /// The packed force pass, with the fused shift when `SHIFT` (then `shift.1` has the length
@@ -240,12 +214,14 @@ fn packed_pass<
     const VISCOUS: bool,
     const SHIFT: bool,
 >(
-    kernel: &K,
-    params: &ForceParams<'_, D>,
-    packed: &[PackedParticle<D>],
-    kind: &[Kind],
-    mass: &[f64],
-    list: &NeighbourList,
+    (kernel, params, packed, kind, mass, list): (
+        &K,
+        &ForceParams<'_, D>,
+        &[PackedParticle<D>],
+        &[Kind],
+        &[f64],
+        &NeighbourList,
+    ),
     acc: &mut [Vector<D>],
     (rs, shift): (&RunShift, &mut [Vector<D>]),
     simd: bool,
@@ -292,8 +268,8 @@ type ForceChunk<'a, 'b, K, const D: usize> = (
     &'a mut [Vector<D>],
 );
 
-/// One chunk of [`accelerations_packed`] (`SHIFT`: with the shifts of its rows into `s_c`,
-/// [`accelerations_packed_shifted`]); `WIDE`: this is the body of the AVX2 twin (see
+/// One chunk of [`accelerations_packed`] (`SHIFT`: with the shifts of its rows into
+/// `s_c`); `WIDE`: this is the body of the AVX2 twin (see
 /// [`block`]).
 #[inline(always)]
 fn force_chunk<

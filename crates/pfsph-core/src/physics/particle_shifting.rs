@@ -51,7 +51,7 @@
 //! which is of order A |v| Δt ∇C h ≪ |v| Δt); mass and momentum are unchanged by it.
 //!
 //! The solver accumulates the row sums in its force pass, which already has r_ij, F(r_ij)
-//! and the neighbour's record (`momentum::accelerations_packed_shifted`; the pass costs
+//! and the neighbour's record (`momentum::accelerations_packed` with a shift; the pass costs
 //! 7–13 % more on the drainage micromodel, against 24–48 % for the separate pass,
 //! docs/benchmarks.md). [`run_shifts`] is the separate pass, kept as its oracle and for the
 //! other force loops; both fill [`ShiftLanes`] with the same arithmetic in the same order
@@ -297,7 +297,7 @@ impl<const D: usize> ShiftPoint<D> {
 /// the same results bitwise).
 ///
 /// This separate pass is the oracle of the fused one the solver runs
-/// (`momentum::accelerations_packed_shifted`, which accumulates the same sums in the force
+/// (`momentum::accelerations_packed` with a shift, which accumulates the same sums in the force
 /// pass's pair loop and gives bitwise the same shifts): it is kept for scenes run with
 /// another force loop (`PassOptions::force_loop`) and as the test reference.
 #[allow(clippy::too_many_arguments)]
