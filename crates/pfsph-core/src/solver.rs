@@ -1164,7 +1164,7 @@ impl<const D: usize> Solver<D> {
                 self.shift_cap =
                     1.0 / crate::physics::particle_shifting::stiffest_mode(&kernel, self.cfg.dx);
             }
-            self.shift.clear();
+            // Both passes write every entry: only the length needs setting.
             self.shift.resize(n_owned, Vector::<D>::zeros());
             Some(RunShift {
                 coef: self.cfg.shifting * h * self.shift_dt,
@@ -1174,7 +1174,10 @@ impl<const D: usize> Solver<D> {
         } else {
             None
         };
-        let mut shift_done = false;
+        // Fused where the blocked loop runs and the option allows it; otherwise the separate
+        // pass after the forces.
+        let fused = run_shift
+            .filter(|_| self.options.fused_shift && self.options.force_loop == ForceLoop::Blocked);
         if self.options.force_loop == ForceLoop::Blocked {
             // Packed force inputs over all particles (owned and ghosts).
             let p = &self.particles;
@@ -1197,8 +1200,6 @@ impl<const D: usize> Solver<D> {
             let acc = &mut p.acc[..n_owned];
             let packed = &self.packed;
             let simd = self.options.simd;
-            let fused = run_shift.filter(|_| self.options.fused_shift);
-            shift_done = fused.is_some();
             let shift = fused.as_ref().map(|rs| (rs, &mut self.shift[..]));
             self.force_stats = match (pairwise, viscous) {
                 (true, true) => accelerations_packed::<K, D, true, true>(
@@ -1252,7 +1253,7 @@ impl<const D: usize> Solver<D> {
             };
         }
         let t3 = Instant::now();
-        if let (Some(rs), false) = (&run_shift, shift_done) {
+        if let (Some(rs), None) = (&run_shift, &fused) {
             // The separate shift pass (the fused one's oracle), 1/n with the solids at n₀.
             let p = &self.particles;
             self.shift_points.clear();
