@@ -91,6 +91,26 @@ fn reduced_drainage_stops_at_breakthrough_with_consistent_balances() {
     );
     assert!((d.m - 1.0).abs() < 1e-12);
     assert!(d.reynolds > 1.0 && d.reynolds < 10.0, "Re {}", d.reynolds);
+    // Weber numbers: We = ρv²w/σ = Re · Ca at M = 1 (μ_min = μ_n), on Δx scaled by Δx/w.
+    assert!(
+        (d.weber / (d.reynolds * d.ca_requested) - 1.0).abs() < 1e-12,
+        "We {} against Re·Ca {}",
+        d.weber,
+        d.reynolds * d.ca_requested
+    );
+    // On Δx: ρ v² Δx/σ with v = Ca σ/μ_n from the scene's own fluids.
+    let sc = &loaded.scene;
+    let sigma = sc.interface.as_ref().expect("interface").sigma;
+    let mu_n = sc.fluids[0].viscosity.unwrap() * sc.fluids[1].viscosity_ratio.unwrap();
+    let rho = sc.fluids[1].density.min(sc.fluids[0].density);
+    let v = d.ca_requested * sigma / mu_n;
+    let we_dx = rho * v * v * sc.resolution.dx / sigma;
+    assert!(
+        (d.weber_particle / we_dx - 1.0).abs() < 1e-12,
+        "We_dx {} against {we_dx}",
+        d.weber_particle
+    );
+    assert!(d.weber_particle < d.weber);
 
     // Observables at breakthrough in range.
     let b = d
@@ -105,6 +125,10 @@ fn reduced_drainage_stops_at_breakthrough_with_consistent_balances() {
     );
     assert!((0.0..1.0).contains(&b.trapped_fraction));
     assert!(b.swept_saturation >= b.saturation - 1e-12);
+    // Detached invader: a share of the invader, the one- and two-cell part of it at most.
+    let fr = &b.fragments;
+    assert!(fr.invading_cells > 0 && fr.detached_cells <= fr.invading_cells);
+    assert!(fr.unresolved_fraction <= fr.detached_fraction && fr.detached_fraction < 1.0);
     let regime = serde_json::to_value(b.regime).unwrap();
     assert!(
         [

@@ -1,4 +1,4 @@
-//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--reynolds R] [--dx X] [--shifting A] [--plan]`:
+//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--reynolds R] [--fixed-fluids] [--dx X] [--shifting A] [--plan]`:
 //! the drainage phase diagram.
 //!
 //! Every point of a (log M, log Ca) grid is a drainage run of `configs/drainage.toml` (quick
@@ -19,7 +19,11 @@
 //! `--log-m` and `--log-ca` replace the tier's grid (comma-separated log10 values) on the
 //! same micromodel; `--rows N` widens the micromodel to N whole posts across (N + 1
 //! channels); `--reynolds R` replaces the tier's target Reynolds number (the viscosities
-//! scale as 1/√R where the Reynolds bound sets them); `--dx X` replaces the particle spacing
+//! scale as 1/√R where the Reynolds bound sets them); `--fixed-fluids` holds the fluids of
+//! each viscosity ratio fixed across the rates, as an experiment does: the viscosities are
+//! those of the sweep's highest Ca, so there Re is the target and at a rate Ca it is
+//! Re · Ca/Ca_max (the inertia the experimental protocol carries with the rate; without it
+//! every point runs at the target Re); `--dx X` replaces the particle spacing
 //! (m), for a resolution study of the same micromodel; `--shifting A` sets the coefficient of
 //! particle shifting during the run at every point (`[shifting] coefficient = A`, Lind et
 //! al. 2012; default [`DEFAULT_SHIFTING`], `--shifting 0` turns it off, which reproduces the
@@ -68,6 +72,9 @@ pub struct Tier {
     pub retries: u32,
     /// Shifting coefficient A of every point's first attempt (0: none; `--shifting A`).
     pub shifting: f64,
+    /// `--fixed-fluids`: the viscosities of a row of M are set at the row's highest Ca and
+    /// kept at every rate (Re ∝ Ca), instead of chosen per point for the target Re.
+    pub fixed_fluids: bool,
 }
 
 /// Shifting coefficient of every point's first attempt unless `--shifting` says otherwise
@@ -130,6 +137,7 @@ fn quick() -> Tier {
         ohnesorge_min: 0.025,
         retries: 2,
         shifting: DEFAULT_SHIFTING,
+        fixed_fluids: false,
     }
 }
 
@@ -143,6 +151,7 @@ fn full() -> Tier {
         ohnesorge_min: 0.025,
         retries: 2,
         shifting: DEFAULT_SHIFTING,
+        fixed_fluids: false,
     }
 }
 
@@ -187,6 +196,11 @@ pub struct PointResult {
     pub breakthrough_time: f64,
     /// Reynolds number on the throat.
     pub reynolds: f64,
+    /// Particle Weber number ρ v² Δx/σ (NaN in summaries written before it was added).
+    pub weber_particle: f64,
+    /// Share of the invader at breakthrough in detached fragments of one or two cells
+    /// (particles): droplets below the resolution (NaN if not measured).
+    pub unresolved_fraction: f64,
     /// Factor on both viscosities of the attempt reported: 1, 2, 4, ….
     pub viscosity_factor: f64,
     /// Shifting coefficient A of the attempt reported (0: no shifting during the run).
@@ -289,7 +303,8 @@ fn whole_number(args: &[String], key: &str, min: u32, expected: &str) -> Result<
 /// The scenes of a point's attempts (the ladder of [`attempt_plan`]) and the first
 /// attempt's cost. Viscosities × f: μ ∝ 1/√Re on the Reynolds bound, ∝ Oh on the floor, so
 /// an attempt at f runs at Re/f² and Oh_min·f; its shifting coefficient A replaces the
-/// template's `[shifting]` (A = 0 removes it).
+/// template's `[shifting]` (A = 0 removes it). With [`Tier::fixed_fluids`] the Reynolds
+/// bound is taken at the grid's highest Ca, so every rate of a row has the same fluids.
 fn attempt_scenes(
     template: &toml::Table,
     tier: &Tier,
@@ -298,6 +313,11 @@ fn attempt_scenes(
 ) -> Result<(Vec<Attempt>, f64)> {
     let mut attempts = Vec::new();
     let mut cost = 0.0;
+    let log_ca_fluids = if tier.fixed_fluids {
+        tier.log_ca.iter().copied().fold(log_ca, f64::max)
+    } else {
+        log_ca
+    };
     for (k, (f, a)) in attempt_plan(tier.retries, tier.shifting)
         .into_iter()
         .enumerate()
@@ -314,6 +334,7 @@ fn attempt_scenes(
             &t,
             log_m,
             log_ca,
+            log_ca_fluids,
             tier.reynolds / (f * f),
             tier.ohnesorge_min * f,
         )?;
@@ -346,6 +367,8 @@ pub fn run(args: &[String]) -> Result<()> {
     if let Some(r) = arg_value(args, "--reynolds") {
         tier.reynolds = parse_reynolds(r)?;
     }
+    // `--fixed-fluids`: one pair of fluids per row of M at every rate (Re ∝ Ca).
+    tier.fixed_fluids = args.iter().any(|a| a == "--fixed-fluids");
     // `--shifting A`: particle shifting during the run at every point (0: none).
     if let Some(a) = arg_value(args, "--shifting") {
         tier.shifting = parse_shifting(a)?;
@@ -379,13 +402,14 @@ pub fn run(args: &[String]) -> Result<()> {
                 "--log-ca",
                 "--rows",
                 "--reynolds",
+                "--fixed-fluids",
                 "--dx",
                 "--shifting",
             ]
             .contains(&a.as_str())
         {
             bail!(
-                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --dx X, --shifting A, --plan"
+                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --plan"
             );
         }
     }
@@ -556,11 +580,14 @@ fn get_f64(t: &toml::Table, path: &[&str]) -> Result<f64> {
         .with_context(|| format!("template key `{}` is not a number", path.join(".")))
 }
 
-/// The scene of one point and its estimated cost (particle-steps).
+/// The scene of one point and its estimated cost (particle-steps). The viscosities are
+/// those that give the Reynolds number `reynolds` at the capillary number 10^`log_ca_fluids`
+/// (the point's own, or the row's highest with fixed fluids), then the Ohnesorge floor.
 fn point_scene(
     template: &toml::Table,
     log_m: f64,
     log_ca: f64,
+    log_ca_fluids: f64,
     reynolds: f64,
     ohnesorge_min: f64,
 ) -> Result<(String, f64)> {
@@ -580,9 +607,11 @@ fn point_scene(
         .fold(f64::INFINITY, f64::min);
     let (m, ca) = (10f64.powf(log_m), 10f64.powf(log_ca));
     // Re = ρ v w/μ_min with v = Ca σ/μ_n and μ_min = min(μ_n, μ_n/M):
-    // μ_n² = ρ Ca σ w max(M, 1)/Re.
+    // μ_n² = ρ Ca σ w max(M, 1)/Re, at Ca_fluids (≥ Ca with fixed fluids, so Re there is
+    // the target and here Re · Ca/Ca_fluids).
     // The Ohnesorge floor on the less viscous fluid: μ_min ≥ Oh_min √(ρσh).
-    let mu_n_re = (rho * ca * sigma * throat * m.max(1.0) / reynolds).sqrt();
+    let ca_fluids = 10f64.powf(log_ca_fluids);
+    let mu_n_re = (rho * ca_fluids * sigma * throat * m.max(1.0) / reynolds).sqrt();
     let mu_floor = ohnesorge_min * (rho * sigma * h).sqrt();
     let mu_n = mu_n_re.max(mu_floor * m.max(1.0));
     let mu_w = mu_n / m;
@@ -774,6 +803,8 @@ fn collect(
         film_reach: num(&at["films"]["reach"]),
         breakthrough_time: num(&d["breakthrough_time"]),
         reynolds: num(&d["reynolds"]),
+        weber_particle: num(&d["weber_particle"]),
+        unresolved_fraction: num(&at["fragments"]["unresolved_fraction"]),
         viscosity_factor: attempts.get(attempt).map_or(f64::NAN, |a| a.viscosity),
         shifting: attempts.get(attempt).map_or(f64::NAN, |a| a.shifting),
         attempts: attempt as u32 + 1,
@@ -791,11 +822,11 @@ fn collect(
 
 fn write_csv(path: &Path, results: &[PointResult]) -> Result<()> {
     let mut s = String::from(
-        "log_m,log_ca,m,ca,log_ca_measured,ca_measured,regime,saturation_breakthrough,fractal_dimension,trapped_fraction,front_width_m,fingers,film_fill,film_reach,breakthrough_time_s,reynolds,viscosity_factor,shifting,attempts,steps,particles,wall_seconds,status\n",
+        "log_m,log_ca,m,ca,log_ca_measured,ca_measured,regime,saturation_breakthrough,fractal_dimension,trapped_fraction,front_width_m,fingers,film_fill,film_reach,breakthrough_time_s,reynolds,weber_particle,unresolved_fraction,viscosity_factor,shifting,attempts,steps,particles,wall_seconds,status\n",
     );
     for r in results {
         s.push_str(&format!(
-            "{},{},{:e},{:e},{:.4},{:e},{},{:.4},{:.4},{:.4},{:e},{},{:.4},{:.4},{:e},{:.3},{},{},{},{},{},{:.1},\"{}\"\n",
+            "{},{},{:e},{:e},{:.4},{:e},{},{:.4},{:.4},{:.4},{:e},{},{:.4},{:.4},{:e},{:.3},{:.4},{:.4},{},{},{},{},{},{:.1},\"{}\"\n",
             r.log_m,
             r.log_ca,
             r.m,
@@ -812,6 +843,8 @@ fn write_csv(path: &Path, results: &[PointResult]) -> Result<()> {
             r.film_reach,
             r.breakthrough_time,
             r.reynolds,
+            r.weber_particle,
+            r.unresolved_fraction,
             r.viscosity_factor,
             r.shifting,
             r.attempts,
@@ -971,6 +1004,39 @@ mod tests {
         assert!((a.0 - 8.944_271_9e-4).abs() < 1e-10, "{a:?}");
         assert!((b.0 - 4.0 * a.0).abs() < 1e-12 * b.0, "{b:?} against {a:?}");
         assert_eq!((a.1, a.2), (b.1, b.2));
+    }
+
+    /// `--fixed-fluids`: every rate of a row of M gets the fluids of the row's highest Ca
+    /// (there the scene is the per-point one, bitwise), so at M = 0.1 the viscosities at
+    /// Ca = 10^−1.5 are 10^0.75 = 5.62 times the per-point choice there and the velocity, with
+    /// it Re, falls in proportion to Ca.
+    #[test]
+    fn fixed_fluids_keep_the_viscosities_of_the_highest_rate_across_a_row() {
+        let t = template();
+        let mut tier = quick();
+        tier.log_ca = vec![-1.5, -0.5, 0.0];
+        let per_point = |lc| attempt_scenes(&t, &tier, -1.0, lc).unwrap().0;
+        let (own_low, own_high) = (per_point(-1.5), per_point(0.0));
+        tier.fixed_fluids = true;
+        let fixed = |lc| attempt_scenes(&t, &tier, -1.0, lc).unwrap().0;
+        let (low, mid, high) = (fixed(-1.5), fixed(-0.5), fixed(0.0));
+        assert_eq!(high[0].scene, own_high[0].scene);
+        let mu = |a: &[Attempt]| viscosity_of(&a[0].scene);
+        assert_eq!(mu(&low).0, mu(&high).0);
+        assert_eq!(mu(&mid).0, mu(&high).0);
+        assert_eq!((mu(&low).1, mu(&low).2), (mu(&own_low).1, mu(&own_low).2));
+        let ratio = mu(&low).0 / mu(&own_low).0;
+        assert!((ratio - 10f64.powf(0.75)).abs() < 1e-9, "{ratio}");
+        // The retry ladder still doubles the fixed viscosities.
+        assert!((viscosity_of(&low[1].scene).0 - 2.0 * mu(&low).0).abs() < 1e-15);
+        // An option not listed is named, with the ones that are.
+        let e = run(&["--quick".to_string(), "--fixed-fluid".to_string()])
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            e,
+            "unknown option `--fixed-fluid`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --plan"
+        );
     }
 
     #[test]

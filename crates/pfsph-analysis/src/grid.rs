@@ -162,6 +162,36 @@ impl LabelledGrid {
         })
     }
 
+    /// A grid drawn as text, top row first: `#` solid, `I` invading, any other character
+    /// defending; origin (0, 0). For small patterns in tests and examples.
+    ///
+    /// Errors: no rows, rows of different lengths (the row is named), bad cell size.
+    pub fn from_rows(rows: &[&str], cell_size: f64, flow: FlowDirection) -> Result<Self> {
+        let ny = rows.len();
+        let nx = rows.first().map_or(0, |r| r.chars().count());
+        if let Some((k, r)) = rows
+            .iter()
+            .enumerate()
+            .find(|(_, r)| r.chars().count() != nx)
+        {
+            return Err(AnalysisError::InvalidGrid(format!(
+                "row {k} has {} cells, the first row {nx}",
+                r.chars().count()
+            )));
+        }
+        let mut cells = vec![Cell::Solid; nx * ny];
+        for (r, row) in rows.iter().enumerate() {
+            for (i, ch) in row.chars().enumerate() {
+                cells[(ny - 1 - r) * nx + i] = match ch {
+                    '#' => Cell::Solid,
+                    'I' => Cell::Invading,
+                    _ => Cell::Defending,
+                };
+            }
+        }
+        Self::from_cells(nx, ny, cells, [0.0, 0.0], cell_size, flow)
+    }
+
     /// Number of cells along x.
     pub fn nx(&self) -> usize {
         self.nx

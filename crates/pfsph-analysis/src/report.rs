@@ -3,8 +3,8 @@
 //! The grid is turned once into flow coordinates; then, in order: saturation (overall,
 //! profile, and within the swept zone between the inlet and the leading tip), the
 //! inlet-connected invader and breakthrough, trapped/connected defending clusters, front
-//! statistics, finger counts, interface length, box-counting and mass–radius (about the
-//! inlet line) dimensions, and the regime. Every pass is O(N) (box counting O(N · number of
+//! statistics, finger counts, interface length, wetting films, detached fragments,
+//! box-counting and mass–radius (about the inlet line) dimensions, and the regime. Every pass is O(N) (box counting O(N · number of
 //! box sizes)), so a 2000 × 1000 image takes tens of milliseconds (benchmark in
 //! `benches/analyze.rs`, result in `docs/analysis.md`).
 
@@ -23,9 +23,9 @@ use crate::fractal::{
 use crate::grid::{Cell, FlowDirection, Frame, LabelledGrid};
 use crate::morphology::characteristic_pore_size;
 use crate::observables::{
-    FilmStats, FingerStats, FrontStats, InterfaceStats, SaturationProfile, breakthrough_frame,
-    films, fingers_frame, front_frame, inlet_connected_frame, interface, invaded_zone,
-    profile_frame,
+    FilmStats, FingerStats, FragmentStats, FrontStats, InterfaceStats, SaturationProfile,
+    breakthrough_frame, films, fingers_frame, fragments_frame, front_frame, inlet_connected_frame,
+    interface, invaded_zone, profile_frame,
 };
 
 /// Which estimator fills `fractal_dimension` (both are always reported when computable).
@@ -136,6 +136,10 @@ pub struct AnalysisReport {
     /// Wetting films left by the invader (absent in reports written before it was added).
     #[serde(default)]
     pub films: FilmStats,
+    /// Invader detached from the inlet-connected invader, and the share of it in fragments
+    /// of one or two cells (absent in reports written before it was added).
+    #[serde(default)]
+    pub fragments: FragmentStats,
     /// Connectivity used for each phase.
     pub connectivity: ConnectivityUsed,
     /// The regime.
@@ -273,6 +277,7 @@ pub fn analyze(grid: &LabelledGrid, options: &AnalysisOptions) -> Result<Analysi
         finger_stats,
         interface,
         films: films(grid),
+        fragments: fragments_frame(&f, &connected),
         connectivity: ConnectivityUsed {
             invading: INVADING_CONNECTIVITY,
             defending: DEFENDING_CONNECTIVITY,

@@ -285,3 +285,26 @@ fn particle_errors_are_typed() {
         "a 10^12-cell grid is refused"
     );
 }
+
+/// A grid drawn as text: cells by character, top row first, and the typed errors of ragged
+/// or missing rows and of a bad cell size.
+#[test]
+fn grids_drawn_as_text_and_their_errors() {
+    let g = LabelledGrid::from_rows(&["I.#", "..."], 5e-6, FlowDirection::PlusX).unwrap();
+    assert_eq!((g.nx(), g.ny()), (3, 2));
+    assert_eq!(g.get(0, 1), Some(Cell::Invading));
+    assert_eq!(g.get(2, 1), Some(Cell::Solid));
+    assert_eq!(g.get(0, 0), Some(Cell::Defending));
+    let e = LabelledGrid::from_rows(&["I.#", ".."], 5e-6, FlowDirection::PlusX).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "invalid grid: row 1 has 2 cells, the first row 3"
+    );
+    let e = LabelledGrid::from_rows(&[], 5e-6, FlowDirection::PlusX).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "invalid grid: grid dimensions must be positive, got 0 × 0"
+    );
+    let e = LabelledGrid::from_rows(&["I"], -1.0, FlowDirection::PlusX).unwrap_err();
+    assert!(matches!(e, AnalysisError::InvalidOption { .. }), "{e}");
+}

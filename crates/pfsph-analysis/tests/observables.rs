@@ -10,19 +10,7 @@ use pfsph_analysis::{AnalysisOptions, Cell, FlowDirection, LabelledGrid, analyze
 
 /// Rows top first: `I` invading, `.` defending, `#` solid.
 fn grid(rows: &[&str], cell: f64, flow: FlowDirection) -> LabelledGrid {
-    let h = rows.len();
-    let w = rows[0].len();
-    let mut c = vec![Cell::Solid; w * h];
-    for (r, row) in rows.iter().enumerate() {
-        for (i, ch) in row.chars().enumerate() {
-            c[(h - 1 - r) * w + i] = match ch {
-                'I' => Cell::Invading,
-                '#' => Cell::Solid,
-                _ => Cell::Defending,
-            };
-        }
-    }
-    LabelledGrid::from_cells(w, h, c, [0.0, 0.0], cell, flow).unwrap()
+    LabelledGrid::from_rows(rows, cell, flow).unwrap()
 }
 
 const PATTERN: [&str; 4] = ["II.#..", "III...", "I.....", "IIIII."];

@@ -13,6 +13,7 @@
 
 use crate::inflow::FlowInfo;
 use anyhow::{Context, Result};
+use pfsph_analysis::observables::BREAKUP_PARTICLE_WEBER;
 use pfsph_analysis::raster::{
     Kind as AKind, ParticleData, Phase as APhase, RasterOptions, rasterise_particles,
 };
@@ -23,6 +24,28 @@ use pfsph_io::output::{Column, CsvSeries};
 use pfsph_io::scene::DrainageSpec;
 use serde::Serialize;
 use std::path::Path;
+
+/// Weber number ρ v² ℓ/σ: the dynamic pressure of a flow at speed v over the capillary
+/// pressure of a droplet of size ℓ (∞ without interfacial tension).
+pub fn weber(rho: f64, v: f64, length: f64, sigma: f64) -> f64 {
+    rho * v * v * length / sigma
+}
+
+/// The set-up's warning when the particle Weber number ρ v² Δx/σ of the injection (v the
+/// mean pore velocity) exceeds [`BREAKUP_PARTICLE_WEBER`]: a droplet is stable against
+/// inertial breakup while its Weber number is of order 1 or less, so above it the smallest
+/// droplet the flow can make is below Δx, where the pair forces hold no interface. Measured
+/// on the quick micromodel (docs/validation.md, "The experiment's protocol"): the share of
+/// the invader in one- and two-particle fragments is 0–1.0 % at We_Δx ≤ 0.125, 1.2–3.1 % at
+/// 1.25 and 4.7–6.5 % at 12.5.
+pub fn breakup_warning(rho: f64, v: f64, dx: f64, sigma: f64) -> Option<String> {
+    let we = weber(rho, v, dx, sigma);
+    (sigma > 0.0 && we > BREAKUP_PARTICLE_WEBER).then(|| {
+        format!(
+            "warning: the particle Weber number ρv²Δx/σ of the injection is {we:.3} (> {BREAKUP_PARTICLE_WEBER}) at the pore velocity {v:.4e} m/s: the flow can tear droplets smaller than the particle spacing Δx = {dx:e} m off the invader, which no interface holds together, so the pattern is not resolved (lower the rate or the density, or refine Δx; the drainage analysis counts them in `fragments`)"
+        )
+    })
+}
 
 /// Why a drainage run stopped early.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -59,6 +82,12 @@ pub struct DrainageSummary {
     pub stopped_by: Option<DrainageStop>,
     /// Reynolds number ρ v w/μ_min on the narrowest throat w.
     pub reynolds: f64,
+    /// Weber number ρ v² w/σ on the narrowest throat (dynamic over capillary pressure).
+    pub weber: f64,
+    /// Particle Weber number ρ v² Δx/σ: above [`BREAKUP_PARTICLE_WEBER`] the flow can tear
+    /// droplets of one or two particles off the invader, below the resolution of the
+    /// interface (the `fragments` of the analysis count them; docs/validation.md).
+    pub weber_particle: f64,
 }
 
 /// See the module documentation.
@@ -72,6 +101,7 @@ pub struct DrainageMonitor<const D: usize> {
     mu_w: f64,
     rho_min: f64,
     throat: f64,
+    dx: f64,
     pore_volume: f64,
     particle_volume: f64,
     invading0: usize,
@@ -149,6 +179,7 @@ impl<const D: usize> DrainageMonitor<D> {
             mu_w,
             rho_min,
             throat,
+            dx: cfg.dx,
             pore_volume,
             particle_volume,
             invading0,
@@ -162,6 +193,11 @@ impl<const D: usize> DrainageMonitor<D> {
             stop: None,
             volume_at_breakthrough: 0.0,
         })
+    }
+
+    /// Weber number ρ v²ℓ/σ at the requested pore velocity on the length ℓ (∞ without σ).
+    fn weber(&self, length: f64) -> f64 {
+        weber(self.rho_min, self.flow.pore_velocity, length, self.sigma)
     }
 
     /// Invading volume that entered the domain (m^D): invading fluid particles downstream of
@@ -332,6 +368,8 @@ impl<const D: usize> DrainageMonitor<D> {
             injected_pore_volumes: self.invaded_volume(solver) / self.pore_volume,
             stopped_by: self.stop,
             reynolds: self.rho_min * self.flow.pore_velocity * self.throat / mu_min,
+            weber: self.weber(self.throat),
+            weber_particle: self.weber(self.dx),
         })
     }
 }
@@ -342,4 +380,24 @@ fn count_invading<const D: usize>(solver: &Solver<D>, phase: u8, x_inlet: f64) -
     (0..p.len())
         .filter(|&i| p.kind[i] == Kind::Fluid && p.phase[i] == phase && p.pos[i][0] >= x_inlet)
         .count()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The quick tier's Ca = 1 point of the fixed-fluid sweep: water-like density, σ = 0.02
+    /// N/m, Δx = 5 µm and v = √50 m/s give We_Δx = 12.5 and the warning; at 1 m/s (0.25) none,
+    /// nor without interfacial tension.
+    #[test]
+    fn the_breakup_warning_names_the_particle_weber_number() {
+        let v = 50f64.sqrt();
+        assert!((weber(1000.0, v, 5e-6, 0.02) - 12.5).abs() < 1e-12);
+        assert_eq!(
+            breakup_warning(1000.0, v, 5e-6, 0.02).unwrap(),
+            "warning: the particle Weber number ρv²Δx/σ of the injection is 12.500 (> 1) at the pore velocity 7.0711e0 m/s: the flow can tear droplets smaller than the particle spacing Δx = 5e-6 m off the invader, which no interface holds together, so the pattern is not resolved (lower the rate or the density, or refine Δx; the drainage analysis counts them in `fragments`)"
+        );
+        assert_eq!(breakup_warning(1000.0, 1.0, 5e-6, 0.02), None);
+        assert_eq!(breakup_warning(1000.0, v, 5e-6, 0.0), None);
+    }
 }

@@ -678,6 +678,12 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
     {
         notes.push(crate::pinning::warning(pi, sigma, h));
     }
+    // Breakup below the resolution: the injection's particle Weber number (crate::drainage).
+    if s.inflow.is_some()
+        && let Some(w) = crate::drainage::breakup_warning(rho_min, 0.5 * inflow_speed, dx, sigma)
+    {
+        notes.push(w);
+    }
     // The energy guard, where nothing feeds energy in (crate::energy_budget).
     let energy_input = g.norm() > 0.0
         || s.inflow.is_some()

@@ -11,6 +11,7 @@
 use super::baselines::{Ensemble, spread};
 use super::{PointResult, Tier};
 use anyhow::{Context, Result};
+use pfsph_analysis::observables::BREAKUP_PARTICLE_WEBER;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -337,9 +338,20 @@ pub fn report(
         tier.name
     ));
     s.push_str(&format!(
-        "Template `{template}`; {} points; viscosities chosen for Re = {} on the narrowest throat, raised where needed so that both fluids have an Ohnesorge number μ/√(ρσh) ≥ {} (the Re column gives what each point ran at); {}a point the density guard stopped is rerun, up to {} time(s): {} (Ca and M kept; the μ × column gives the viscosity factor and the shifting coefficient A of the run reported); sweep wall time {seconds:.0} s in this invocation (a point already done is skipped, not rerun), {:.0} s of run time summed over the points reported (failed attempts not counted).\n\n",
+        "Template `{template}`; {} points; {}, raised where needed so that both fluids have an Ohnesorge number μ/√(ρσh) ≥ {} (the Re column gives what each point ran at); {}a point the density guard stopped is rerun, up to {} time(s): {} (Ca and M kept; the μ × column gives the viscosity factor and the shifting coefficient A of the run reported); sweep wall time {seconds:.0} s in this invocation (a point already done is skipped, not rerun), {:.0} s of run time summed over the points reported (failed attempts not counted).\n\n",
         results.len(),
-        tier.reynolds,
+        if tier.fixed_fluids {
+            format!(
+                "the same fluids at every rate of a row of M (`--fixed-fluids`, as in an experiment): viscosities chosen for Re = {} on the narrowest throat at the sweep's highest Ca (log Ca = {:+.1}), so Re falls in proportion to Ca at the lower rates",
+                tier.reynolds,
+                tier.log_ca.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+            )
+        } else {
+            format!(
+                "viscosities chosen for Re = {} on the narrowest throat",
+                tier.reynolds
+            )
+        },
         tier.ohnesorge_min,
         if tier.shifting > 0.0 {
             format!(
@@ -472,7 +484,47 @@ pub fn report(
             ));
         }
     }
+    s.push_str(&resolution_section(results));
     s.push_str(&fractal_section(results, ensembles));
+    s
+}
+
+/// Which points can be torn into droplets below the particle spacing: those whose particle
+/// Weber number exceeds [`BREAKUP_PARTICLE_WEBER`], with the share of their invader measured
+/// in one- and two-particle fragments, and the largest share among the others.
+fn resolution_section(results: &[PointResult]) -> String {
+    let mut s = format!(
+        "\n## Resolution of the interface\n\nThe particle Weber number We_Δx = ρ v² Δx/σ compares the dynamic pressure of the injection with the capillary pressure of a droplet one particle across. A droplet resists inertial breakup up to a Weber number of order 1, so above We_Δx = {BREAKUP_PARTICLE_WEBER} the flow can tear droplets smaller than Δx off the invader, which the pair forces do not hold together; such a point is not resolved at this Δx, and its pattern and regime are partly those of a spray of particles. `fragments` in each point's summary measures it: the share of the invader at breakthrough in detached fragments of one or two raster cells of Δx (docs/validation.md, \"The experiment's protocol\").\n\n"
+    );
+    if results.iter().all(|r| !r.weber_particle.is_finite()) {
+        s.push_str("(not measured: summaries written before the Weber numbers were)\n");
+        return s;
+    }
+    let (torn, resolved): (Vec<&PointResult>, Vec<&PointResult>) = results
+        .iter()
+        .filter(|r| r.weber_particle.is_finite())
+        .partition(|r| r.weber_particle > BREAKUP_PARTICLE_WEBER);
+    for r in &torn {
+        s.push_str(&format!(
+            "- log M {:+.1}, log Ca {:+.1} ({}): We_Δx {:.3}, {:.3} of the invader in one- or two-particle fragments: not resolved at this Δx\n",
+            r.log_m, r.log_ca, r.regime, r.weber_particle, r.unresolved_fraction
+        ));
+    }
+    match resolved
+        .iter()
+        .max_by(|a, b| a.unresolved_fraction.total_cmp(&b.unresolved_fraction))
+    {
+        Some(w) => s.push_str(&format!(
+            "{}t We_Δx ≤ {BREAKUP_PARTICLE_WEBER} ({} points) the largest share in such fragments is {:.3} (log M {:+.1}, log Ca {:+.1}, We_Δx {:.3}).\n",
+            if torn.is_empty() { "Every point is resolved: a" } else { "\nA" },
+            resolved.len(),
+            w.unresolved_fraction,
+            w.log_m,
+            w.log_ca,
+            w.weber_particle
+        )),
+        None => s.push_str("\nNo point is at We_Δx ≤ 1.\n"),
+    }
     s
 }
 
@@ -529,6 +581,36 @@ fn fractal_section(results: &[PointResult], ensembles: &[Ensemble]) -> String {
 mod tests {
     use super::*;
     use crate::validate::baselines::{MODELS, Pattern};
+
+    /// The resolution section names the points above We_Δx = 1 with their fragments, gives
+    /// the largest share among the others, and says when nothing was measured.
+    #[test]
+    fn the_resolution_section_names_the_points_torn_below_the_particle_spacing() {
+        let point = |lm: f64, lc: f64, we: f64, u: f64| PointResult {
+            log_m: lm,
+            log_ca: lc,
+            regime: "stable".into(),
+            weber_particle: we,
+            unresolved_fraction: u,
+            ..Default::default()
+        };
+        let torn = resolution_section(&[
+            point(-0.5, 0.0, 12.5, 0.047),
+            point(-0.5, -1.0, 0.125, 0.004),
+            point(-0.5, -1.5, 0.0125, 0.003),
+        ]);
+        assert!(torn.contains("- log M -0.5, log Ca +0.0 (stable): We_Δx 12.500, 0.047 of the invader in one- or two-particle fragments: not resolved at this Δx\n"), "{torn}");
+        assert!(torn.contains("\nAt We_Δx ≤ 1 (2 points) the largest share in such fragments is 0.004 (log M -0.5, log Ca -1.0, We_Δx 0.125).\n"), "{torn}");
+        let fine = resolution_section(&[point(1.0, -2.0, 0.01, 0.02), point(1.0, -1.0, 0.1, 0.03)]);
+        assert!(fine.contains("Every point is resolved: at We_Δx ≤ 1 (2 points) the largest share in such fragments is 0.030 (log M +1.0, log Ca -1.0, We_Δx 0.100).\n"), "{fine}");
+        let all_torn = resolution_section(&[point(0.0, 0.0, 2.0, 0.05)]);
+        assert!(
+            all_torn.ends_with("\nNo point is at We_Δx ≤ 1.\n"),
+            "{all_torn}"
+        );
+        let old = resolution_section(&[point(0.0, -1.0, f64::NAN, f64::NAN)]);
+        assert!(old.contains("(not measured: summaries written before the Weber numbers were)"));
+    }
 
     /// A regime's points against its model: the model's median and quartiles over its seeds,
     /// the points' median and range, and the points inside the quartiles (1.70 is, 1.90 not).

@@ -185,21 +185,8 @@ mod tests {
     use super::*;
     use crate::grid::FlowDirection;
 
-    /// Rows given top first; `#` solid, `I` invading, `.` defending.
-    pub(crate) fn grid_from(rows: &[&str], flow: FlowDirection) -> LabelledGrid {
-        let h = rows.len();
-        let w = rows[0].len();
-        let mut c = vec![Cell::Solid; w * h];
-        for (r, row) in rows.iter().enumerate() {
-            for (i, ch) in row.chars().enumerate() {
-                c[(h - 1 - r) * w + i] = match ch {
-                    '#' => Cell::Solid,
-                    'I' => Cell::Invading,
-                    _ => Cell::Defending,
-                };
-            }
-        }
-        LabelledGrid::from_cells(w, h, c, [0.0, 0.0], 1.0, flow).unwrap()
+    fn grid_from(rows: &[&str], flow: FlowDirection) -> LabelledGrid {
+        LabelledGrid::from_rows(rows, 1.0, flow).unwrap()
     }
 
     #[test]

@@ -1,9 +1,10 @@
 //! Observables of a displacement pattern: saturation, breakthrough, front, fingers,
-//! interface, wetting films.
+//! interface, wetting films, detached fragments.
 
 mod breakthrough;
 mod films;
 mod fingers;
+mod fragments;
 mod front;
 mod interface;
 mod saturation;
@@ -13,6 +14,8 @@ pub(crate) use breakthrough::{breakthrough_frame, inlet_connected_frame};
 pub use films::{FilmLayer, FilmStats, film_law_fill, films};
 pub(crate) use fingers::fingers_frame;
 pub use fingers::{FingerStats, finger_count};
+pub(crate) use fragments::fragments_frame;
+pub use fragments::{BREAKUP_PARTICLE_WEBER, FragmentStats, UNRESOLVED_FRAGMENT_CELLS, fragments};
 pub use front::{FrontStats, front};
 pub(crate) use front::{front_frame, invaded_zone};
 pub use interface::{InterfaceStats, interface};

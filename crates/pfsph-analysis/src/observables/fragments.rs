@@ -1,0 +1,137 @@
+//! Fragments: invading fluid detached from the invader that is connected to the inlet.
+//!
+//! The invading cells are labelled in 4-connectivity
+//! ([`INVADING_CONNECTIVITY`](crate::clusters::INVADING_CONNECTIVITY), as for breakthrough);
+//! every cluster that holds no cell of the inlet-connected invader is a **fragment**: a
+//! ganglion or droplet of the invader that snapped off. The **detached fraction** is the
+//! share of the invading cells in fragments, and the **unresolved fraction** the share in
+//! fragments of at most [`UNRESOLVED_FRAGMENT_CELLS`] cells.
+//!
+//! The second is a resolution check. A run rasterises its pattern at one cell per particle
+//! spacing Δx, so a fragment of one or two cells is one or two particles: a droplet smaller
+//! than the interaction range of the pair forces, which no interface holds together. Breakup
+//! at that scale is set by the particle Weber number We_Δx = ρ v² Δx/σ (dynamic pressure
+//! over the capillary pressure of a particle-sized droplet); where a pattern carries more
+//! than a few per cent of its invader in such fragments, the pattern is no longer the
+//! resolved one (measured on the quick micromodel: 0.2–1.6 % at We_Δx ≤ 0.05, 4–7 % at
+//! 0.5, 11–15 % at 5; docs/validation.md).
+
+use serde::{Deserialize, Serialize};
+
+use crate::clusters::{INVADING_CONNECTIVITY, label_components};
+use crate::grid::{Cell, Frame, LabelledGrid};
+use crate::observables::inlet_connected_frame;
+
+/// Largest fragment, in cells, counted as unresolved (one or two particles at a raster cell
+/// of one particle spacing).
+pub const UNRESOLVED_FRAGMENT_CELLS: usize = 2;
+
+/// Particle Weber number ρ v² Δx/σ above which a flow can tear droplets smaller than the
+/// particle spacing off the invader: a droplet resists inertial breakup up to a Weber number
+/// of order 1 (the set-up of a drainage run warns above it, and the sweep's report marks
+/// such points as not resolved).
+pub const BREAKUP_PARTICLE_WEBER: f64 = 1.0;
+
+/// Fragment statistics (see the module documentation).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct FragmentStats {
+    /// Invading cells.
+    pub invading_cells: usize,
+    /// Invading clusters not connected to the inlet-connected invader.
+    pub fragments: usize,
+    /// Invading cells in fragments.
+    pub detached_cells: usize,
+    /// `detached_cells / invading_cells` (0 without invader).
+    pub detached_fraction: f64,
+    /// Fragments of at most [`UNRESOLVED_FRAGMENT_CELLS`] cells.
+    pub unresolved_fragments: usize,
+    /// Invading cells in those fragments / invading cells (0 without invader).
+    pub unresolved_fraction: f64,
+    /// Cells of the largest fragment (0 if none).
+    pub largest_fragment: usize,
+}
+
+/// The fragments of the invader in `grid`.
+pub fn fragments(grid: &LabelledGrid) -> FragmentStats {
+    let f = Frame::new(grid);
+    let connected = inlet_connected_frame(&f);
+    fragments_frame(&f, &connected)
+}
+
+/// The fragments of a frame, given its inlet-connected invader.
+pub(crate) fn fragments_frame(f: &Frame, connected: &[bool]) -> FragmentStats {
+    let mask: Vec<bool> = f.cells.iter().map(|&c| c == Cell::Invading).collect();
+    let invading_cells = mask.iter().filter(|&&m| m).count();
+    let Ok(labels) = label_components(&mask, f.na, f.nt, INVADING_CONNECTIVITY) else {
+        return FragmentStats::default();
+    };
+    let mut attached = vec![false; labels.count()];
+    for (k, &l) in labels.labels.iter().enumerate() {
+        if l > 0 && connected[k] {
+            attached[l as usize - 1] = true;
+        }
+    }
+    let mut s = FragmentStats {
+        invading_cells,
+        ..FragmentStats::default()
+    };
+    for (&size, _) in labels.sizes.iter().zip(&attached).filter(|(_, a)| !**a) {
+        s.fragments += 1;
+        s.detached_cells += size;
+        s.largest_fragment = s.largest_fragment.max(size);
+        if size <= UNRESOLVED_FRAGMENT_CELLS {
+            s.unresolved_fragments += 1;
+            s.unresolved_fraction += size as f64;
+        }
+    }
+    if invading_cells > 0 {
+        let n = invading_cells as f64;
+        s.detached_fraction = s.detached_cells as f64 / n;
+        s.unresolved_fraction /= n;
+    } else {
+        s.unresolved_fraction = 0.0;
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::FlowDirection;
+
+    fn grid_from(rows: &[&str], flow: FlowDirection) -> LabelledGrid {
+        LabelledGrid::from_rows(rows, 1.0, flow).unwrap()
+    }
+
+    /// A finger from the inlet (9 cells), a ganglion of 4 cells, a pair and two single cells
+    /// (one touching the finger only by a corner, which 4-connectivity does not join):
+    /// 4 fragments, 8 detached cells of 17, 3 unresolved fragments holding 4 cells.
+    #[test]
+    fn fragments_are_the_clusters_off_the_inlet_connected_invader() {
+        let g = grid_from(
+            &[
+                "IIIII.....", //
+                "IIII..II.I", //
+                "....I.II..", //
+                "........II", //
+                "#.........", //
+            ],
+            FlowDirection::PlusX,
+        );
+        let s = fragments(&g);
+        assert_eq!(s.invading_cells, 17);
+        assert_eq!(s.fragments, 4);
+        assert_eq!(s.detached_cells, 8);
+        assert!((s.detached_fraction - 8.0 / 17.0).abs() < 1e-15);
+        assert_eq!(s.unresolved_fragments, 3);
+        assert!((s.unresolved_fraction - 4.0 / 17.0).abs() < 1e-15);
+        assert_eq!(s.largest_fragment, 4);
+        // Flowing the other way the inlet is the right edge: the single cell and the pair
+        // there are now the attached invader and everything else is detached.
+        let r = fragments(&g.with_flow(FlowDirection::MinusX));
+        assert_eq!((r.fragments, r.detached_cells), (3, 14));
+        // No invader: no fragments, no NaN.
+        let empty = fragments(&grid_from(&["....", "...."], FlowDirection::PlusX));
+        assert_eq!(empty, FragmentStats::default());
+    }
+}
