@@ -33,8 +33,9 @@ pub fn weber(rho: f64, v: f64, length: f64, sigma: f64) -> f64 {
 
 /// The set-up's warning when the particle Weber number ρ v² Δx/σ of the injection (v the
 /// mean pore velocity) exceeds [`BREAKUP_PARTICLE_WEBER`]: a droplet is stable against
-/// inertial breakup while its Weber number is of order 1 or less, so above it the smallest
-/// droplet the flow can make is below Δx, where the pair forces hold no interface. Measured
+/// inertial breakup below a critical Weber number of order 1 to 10 (Hinze 1955), so above
+/// the low end of it the smallest droplet the flow can make may be below Δx, where the pair
+/// forces hold no interface. Measured
 /// on the quick micromodel (docs/validation.md, "The experiment's protocol"): the share of
 /// the invader in one- and two-particle fragments is 0–1.0 % at We_Δx ≤ 0.125, 1.2–3.1 % at
 /// 1.25 and 4.7–6.5 % at 12.5.

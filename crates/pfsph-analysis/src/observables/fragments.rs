@@ -27,9 +27,11 @@ use crate::observables::inlet_connected_frame;
 pub const UNRESOLVED_FRAGMENT_CELLS: usize = 2;
 
 /// Particle Weber number ρ v² Δx/σ above which a flow can tear droplets smaller than the
-/// particle spacing off the invader: a droplet resists inertial breakup up to a Weber number
-/// of order 1 (the set-up of a drainage run warns above it, and the sweep's report marks
-/// such points as not resolved).
+/// particle spacing off the invader. A droplet resists inertial breakup up to a critical
+/// Weber number of order 1 to 10 (about 1 in turbulent stresses, about 12 in a steady
+/// stream: Hinze 1955, AIChE J. 1, 289); the limit takes the low end, where the measured
+/// fragments start to grow (the set-up of a drainage run warns above it, and the sweep's
+/// report marks such points as not resolved).
 pub const BREAKUP_PARTICLE_WEBER: f64 = 1.0;
 
 /// Fragment statistics (see the module documentation).
