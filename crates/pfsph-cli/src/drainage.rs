@@ -43,7 +43,7 @@ pub fn breakup_warning(rho: f64, v: f64, dx: f64, sigma: f64) -> Option<String> 
     let we = weber(rho, v, dx, sigma);
     (sigma > 0.0 && we > BREAKUP_PARTICLE_WEBER).then(|| {
         format!(
-            "warning: the particle Weber number ρv²Δx/σ of the injection is {we:.3} (> {BREAKUP_PARTICLE_WEBER}) at the pore velocity {v:.4e} m/s: the flow can tear droplets smaller than the particle spacing Δx = {dx:e} m off the invader, which no interface holds together, so the pattern is not resolved (lower the rate or the density, or refine Δx; the drainage analysis counts them in `fragments`)"
+            "warning: the particle Weber number ρv²Δx/σ of the injection is {we:.3} (> {BREAKUP_PARTICLE_WEBER}) at the pore velocity {v:.4e} m/s: the flow can tear droplets smaller than the particle spacing Δx = {dx:e} m off the invader, which no interface holds together, so the pattern may not be resolved (lower the rate or the density, or refine Δx; the drainage analysis counts them in `fragments`)"
         )
     })
 }
@@ -396,7 +396,7 @@ mod tests {
         assert!((weber(1000.0, v, 5e-6, 0.02) - 12.5).abs() < 1e-12);
         assert_eq!(
             breakup_warning(1000.0, v, 5e-6, 0.02).unwrap(),
-            "warning: the particle Weber number ρv²Δx/σ of the injection is 12.500 (> 1) at the pore velocity 7.0711e0 m/s: the flow can tear droplets smaller than the particle spacing Δx = 5e-6 m off the invader, which no interface holds together, so the pattern is not resolved (lower the rate or the density, or refine Δx; the drainage analysis counts them in `fragments`)"
+            "warning: the particle Weber number ρv²Δx/σ of the injection is 12.500 (> 1) at the pore velocity 7.0711e0 m/s: the flow can tear droplets smaller than the particle spacing Δx = 5e-6 m off the invader, which no interface holds together, so the pattern may not be resolved (lower the rate or the density, or refine Δx; the drainage analysis counts them in `fragments`)"
         );
         assert_eq!(breakup_warning(1000.0, 1.0, 5e-6, 0.02), None);
         assert_eq!(breakup_warning(1000.0, v, 5e-6, 0.0), None);
