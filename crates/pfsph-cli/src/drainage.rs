@@ -102,7 +102,6 @@ pub struct DrainageMonitor<const D: usize> {
     mu_w: f64,
     rho_min: f64,
     throat: f64,
-    dx: f64,
     pore_volume: f64,
     particle_volume: f64,
     invading0: usize,
@@ -180,7 +179,6 @@ impl<const D: usize> DrainageMonitor<D> {
             mu_w,
             rho_min,
             throat,
-            dx: cfg.dx,
             pore_volume,
             particle_volume,
             invading0,
@@ -370,7 +368,7 @@ impl<const D: usize> DrainageMonitor<D> {
             stopped_by: self.stop,
             reynolds: self.rho_min * self.flow.pore_velocity * self.throat / mu_min,
             weber: self.weber(self.throat),
-            weber_particle: self.weber(self.dx),
+            weber_particle: self.weber(solver.config().dx),
         })
     }
 }

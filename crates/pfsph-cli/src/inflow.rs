@@ -41,16 +41,16 @@ fn invalid(file: &Path, key: &str, message: String) -> SetupError {
     })
 }
 
-/// The velocity scale (m/s) the inlet imposes, for the speed of sound: the mean pore velocity
-/// of the injected fluid times a safety factor of 2 for the faster lanes and throats.
-pub fn velocity_scale(
+/// The mean pore velocity (m/s) of the injected fluid that the inlet imposes (0 if the
+/// `[inflow]` gives no rate).
+pub fn pore_velocity(
     f: &InflowSpec,
     injected_viscosity: f64,
     sigma: f64,
     porosity: f64,
     area: f64,
 ) -> f64 {
-    let v = if let Some(v) = f.velocity {
+    if let Some(v) = f.velocity {
         v / porosity
     } else if let Some(q) = f.rate {
         q / (porosity * area)
@@ -60,8 +60,14 @@ pub fn velocity_scale(
         ca * sigma / injected_viscosity
     } else {
         0.0
-    };
-    2.0 * v
+    }
+}
+
+/// The velocity scale (m/s) the inlet imposes, for the speed of sound: the mean pore velocity
+/// of the injected fluid ([`pore_velocity()`]) times a safety factor of 2 for the faster lanes
+/// and throats.
+pub fn velocity_scale(pore_velocity: f64) -> f64 {
+    2.0 * pore_velocity
 }
 
 /// Build and install the inlet and outlet buffers into `particles`.

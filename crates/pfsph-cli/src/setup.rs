@@ -480,11 +480,12 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
         0.0
     };
     let sigma = s.interface.as_ref().map_or(0.0, |i| i.sigma);
-    let inflow_speed = s.inflow.as_ref().map_or(0.0, |f| {
+    let inflow_pore_velocity = s.inflow.as_ref().map_or(0.0, |f| {
         let k = s.fluids.iter().position(|x| x.name == f.fluid).unwrap_or(0);
         let area: f64 = (1..D).map(|a| hi[a] - lo[a]).product();
-        crate::inflow::velocity_scale(f, viscosities[k], sigma, porosity, area)
+        crate::inflow::pore_velocity(f, viscosities[k], sigma, porosity, area)
     });
+    let inflow_speed = crate::inflow::velocity_scale(inflow_pore_velocity);
     let velocity_scale = s
         .sound
         .velocity
@@ -680,7 +681,7 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
     }
     // Breakup below the resolution: the injection's particle Weber number (crate::drainage).
     if s.inflow.is_some()
-        && let Some(w) = crate::drainage::breakup_warning(rho_min, 0.5 * inflow_speed, dx, sigma)
+        && let Some(w) = crate::drainage::breakup_warning(rho_min, inflow_pore_velocity, dx, sigma)
     {
         notes.push(w);
     }

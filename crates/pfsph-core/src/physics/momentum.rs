@@ -297,7 +297,7 @@ fn force_chunk<
             continue;
         }
         let mut lanes = ShiftLanes::<D>::default();
-        let f = pair_sum_with::<K, D, PAIRWISE, VISCOUS, SHIFT, WIDE>(
+        let f = pair_sum::<K, D, PAIRWISE, VISCOUS, SHIFT, WIDE>(
             kernel,
             params,
             packed,
@@ -337,40 +337,11 @@ fn force_chunk_avx2<
 
 /// Σ_j over the row of particle `i` of the pressure, viscous and pair-wise pair forces, in
 /// blocks of [`LANES`] (see the module documentation and [`block`]). `WIDE`: called from
-/// an AVX2 twin (only where [`super::avx2`] said yes).
-#[inline(always)]
-pub(crate) fn pair_sum<
-    K: Kernel<D>,
-    const D: usize,
-    const PAIRWISE: bool,
-    const VISCOUS: bool,
-    const WIDE: bool,
->(
-    kernel: &K,
-    params: &ForceParams<'_, D>,
-    packed: &[PackedParticle<D>],
-    i: usize,
-    row: &[u32],
-    k_cos: f64,
-    tiny: f64,
-) -> [f64; D] {
-    let mut unused = ShiftLanes::<D>::default();
-    pair_sum_with::<K, D, PAIRWISE, VISCOUS, false, WIDE>(
-        kernel,
-        params,
-        packed,
-        i,
-        row,
-        k_cos,
-        tiny,
-        &mut unused,
-    )
-}
-
-/// [`pair_sum`], and with `SHIFT` the row's particle-shifting sums into `lanes`.
+/// an AVX2 twin (only where [`super::avx2`] said yes). With `SHIFT` the row's
+/// particle-shifting sums go into `lanes` (untouched without).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn pair_sum_with<
+pub(crate) fn pair_sum<
     K: Kernel<D>,
     const D: usize,
     const PAIRWISE: bool,

@@ -16,6 +16,7 @@
 //!   machine; the whole step is reported as a multiple of it.
 
 use super::momentum::{ForceParams, PackedParticle, pair_sum};
+use super::particle_shifting::ShiftLanes;
 use super::{CHUNK, LANES};
 use crate::error::CoreError;
 use crate::kernel::Kernel;
@@ -287,8 +288,15 @@ fn minimal_typed<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCO
                 } else {
                     *s = w0 + density_sum(&kernel, packed, i, row);
                     if kind[i] == Kind::Fluid {
-                        *f = pair_sum::<K, D, PAIRWISE, VISCOUS, false>(
-                            &kernel, &params, packed, i, row, k_cos, tiny,
+                        *f = pair_sum::<K, D, PAIRWISE, VISCOUS, false, false>(
+                            &kernel,
+                            &params,
+                            packed,
+                            i,
+                            row,
+                            k_cos,
+                            tiny,
+                            &mut ShiftLanes::default(),
                         );
                     }
                 }
