@@ -10,10 +10,15 @@
 //! * the drainage series is causal: the injected pore volumes grow linearly in time (constant
 //!   rate) and the saturation never exceeds them;
 //! * every reported observable is in its physical range, and the regime is one of the four.
+//!
+//! And a run interrupted before or after breakthrough, then resumed from its checkpoint,
+//! reports what the uninterrupted run reports, bit for bit.
 
 mod common;
 
-use pfsph::cli::{RunOptions, RunStatus, run_scene};
+use pfsph::cli::{RunOptions, RunStatus, Summary, run_scene};
+use std::path::PathBuf;
+use std::sync::OnceLock;
 
 fn reduced_scene() -> String {
     let text = std::fs::read_to_string(common::config("drainage.toml")).expect("drainage.toml");
@@ -39,29 +44,45 @@ fn reduced_scene() -> String {
     out
 }
 
-#[test]
-fn reduced_drainage_stops_at_breakthrough_with_consistent_balances() {
-    let dir = common::out_dir("drainage_reduced");
+/// The reduced scene written into a fresh folder `name`: (scene file, output folder).
+fn fresh_run(name: &str) -> (PathBuf, PathBuf) {
+    let dir = common::out_dir(name);
     std::fs::create_dir_all(&dir).unwrap();
     let scene_path = dir.join("scene_in.toml");
     std::fs::write(&scene_path, reduced_scene()).unwrap();
-    let loaded = pfsph::io::scene::load(&scene_path).expect("scene loads");
-    let out = dir.join("out");
-    let summary = run_scene(
-        &loaded,
-        &RunOptions {
-            out: out.clone(),
-            quiet: true,
-            ..Default::default()
-        },
-    )
-    .expect("run succeeds");
+    (scene_path, dir.join("out"))
+}
+
+/// The uninterrupted run, made once per test binary: (summary, output folder, scene file).
+fn reference() -> &'static (Summary, PathBuf, PathBuf) {
+    static REF: OnceLock<(Summary, PathBuf, PathBuf)> = OnceLock::new();
+    REF.get_or_init(|| {
+        let (scene_path, out) = fresh_run("drainage_reduced");
+        let loaded = pfsph::io::scene::load(&scene_path).expect("scene loads");
+        let summary = run_scene(
+            &loaded,
+            &RunOptions {
+                out: out.clone(),
+                quiet: true,
+                ..Default::default()
+            },
+        )
+        .expect("run succeeds");
+        (summary, out, scene_path)
+    })
+}
+
+#[test]
+fn reduced_drainage_stops_at_breakthrough_with_consistent_balances() {
+    let (summary, out, scene_path) = reference();
+    let loaded = pfsph::io::scene::load(scene_path).expect("scene loads");
     assert_eq!(summary.status, RunStatus::Completed, "{:?}", summary.error);
     for f in [
         "drainage.csv",
         "pattern.png",
         "summary.json",
         "snapshots.h5",
+        "at_breakthrough.json",
     ] {
         assert!(out.join(f).is_file(), "{f} missing");
     }
@@ -158,6 +179,110 @@ fn reduced_drainage_stops_at_breakthrough_with_consistent_balances() {
             r[0]
         );
         assert!(r[1] <= r[9] + 1e-9, "S {} > injected PV {}", r[1], r[9]);
+    }
+}
+
+/// Interrupted once before breakthrough and once after it (in the margin before the stop),
+/// each resumed from its checkpoint: the drainage summary (measured Ca from the invaded
+/// volume since t = 0, breakthrough time, the analysis at breakthrough and at the end) and
+/// the files are the uninterrupted run's, bit for bit. Before the fix the resumed run
+/// counted the invaded volume from the resume (Ca measured 0.014 instead of 0.099 on a
+/// quick-sweep point) and, resumed past breakthrough, lost the analysis at breakthrough.
+#[test]
+fn a_drainage_run_resumed_before_or_after_breakthrough_reports_the_uninterrupted_run() {
+    let (reference, ref_out, _) = reference();
+    let d_ref = reference.drainage.as_ref().expect("drainage summary");
+    let t_bt = d_ref.breakthrough_time.expect("breakthrough reached");
+    // The analysis times straddle breakthrough: stop halfway, and after 1.05 t_bt.
+    let steps = reference.steps;
+    let after_bt = (steps as f64 * 1.05 / 1.1).ceil() as u64;
+    for (name, k) in [("before", steps / 2), ("after", after_bt)] {
+        let (scene_path, out) = fresh_run(&format!("drainage_resume_{name}"));
+        let loaded = pfsph::io::scene::load(&scene_path).expect("scene loads");
+        let first = run_scene(
+            &loaded,
+            &RunOptions {
+                out: out.clone(),
+                quiet: true,
+                interrupt_after_steps: Some(k),
+                ..Default::default()
+            },
+        )
+        .expect("first part runs");
+        assert_eq!(
+            first.status,
+            RunStatus::Interrupted,
+            "{name}: {:?}",
+            first.error
+        );
+        assert_eq!(
+            out.join("at_breakthrough.json").is_file(),
+            first.time > t_bt,
+            "{name}: interrupted at t = {} (t_bt {t_bt})",
+            first.time
+        );
+        let copy = pfsph::io::scene::load(&out.join("scene.toml")).expect("scene copy loads");
+        if name == "after" {
+            // Past breakthrough without its analysis: a clear error, and the folder still
+            // resumes once the file is back.
+            let kept = out.with_file_name("at_breakthrough.kept");
+            std::fs::rename(out.join("at_breakthrough.json"), &kept).unwrap();
+            let err = run_scene(
+                &copy,
+                &RunOptions {
+                    out: out.clone(),
+                    quiet: true,
+                    resume: true,
+                    ..Default::default()
+                },
+            )
+            .expect_err("resume without at_breakthrough.json");
+            let msg = format!("{err:#}");
+            assert!(
+                msg.starts_with(&format!(
+                    "restoring the drainage monitor from the checkpoint: the checkpoint is past breakthrough (t = {t_bt:e} s) but its analysis {} cannot be read: ",
+                    out.join("at_breakthrough.json").display()
+                )),
+                "{msg}"
+            );
+            std::fs::rename(&kept, out.join("at_breakthrough.json")).unwrap();
+        }
+        let resumed = run_scene(
+            &copy,
+            &RunOptions {
+                out: out.clone(),
+                quiet: true,
+                resume: true,
+                ..Default::default()
+            },
+        )
+        .expect("resumed run");
+        assert_eq!(
+            resumed.status,
+            RunStatus::Completed,
+            "{name}: {:?}",
+            resumed.error
+        );
+        assert_eq!(resumed.steps, steps, "{name}");
+        let d = resumed.drainage.as_ref().expect("drainage summary");
+        assert_eq!(
+            serde_json::to_value(d).unwrap(),
+            serde_json::to_value(d_ref).unwrap(),
+            "{name}: the drainage summary differs (Ca measured {} against {})",
+            d.ca_measured,
+            d_ref.ca_measured
+        );
+        for f in [
+            "drainage.csv",
+            "series.csv",
+            "final.csv",
+            "at_breakthrough.json",
+        ] {
+            assert!(
+                std::fs::read(out.join(f)).unwrap() == std::fs::read(ref_out.join(f)).unwrap(),
+                "{name}: {f} differs from the uninterrupted run's"
+            );
+        }
     }
 }
 

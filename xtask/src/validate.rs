@@ -9,7 +9,10 @@
 //! point costs"), raised where needed so that neither fluid's Ohnesorge number μ/√(ρσh)
 //! falls below the tier's floor (a stability bound, measured). The points run as separate `pfsph run` processes, `--jobs` at a time; a
 //! point whose run directory holds a completed `summary.json` for the same scene is skipped,
-//! so an interrupted sweep resumes. The results go to `<out>`: `phase_diagram.{png,svg,csv,json}`,
+//! and one whose run was interrupted (Ctrl-C, a signal, the process killed) continues from
+//! its checkpoint with `pfsph run --resume`, bit for bit the run it would have been, so an
+//! interrupted sweep resumes without redoing any point's finished steps but those since the
+//! last checkpoint. The results go to `<out>`: `phase_diagram.{png,svg,csv,json}`,
 //! `saturation_profiles.png`, `patterns.png`, `report.md` and `baselines.csv` (the
 //! statistical models grown on the same medium, which the report's fractal dimensions are
 //! compared with; `validate/baselines.rs`).
@@ -213,7 +216,8 @@ pub struct PointResult {
     pub steps: u64,
     /// Particles.
     pub particles: u64,
-    /// Wall time of the run (s).
+    /// Wall time of the run's stepping (s), summed over the invocations of a run continued
+    /// from its checkpoint (the run's `summary.json` counts its last invocation only).
     pub wall_seconds: f64,
     /// Run status (completed, failed, ...), with the error if any.
     pub status: String,
@@ -506,7 +510,13 @@ pub fn run(args: &[String]) -> Result<()> {
                 let Some((name, _, _, attempts, _)) = next else {
                     return Ok(());
                 };
-                run_point(&pfsph, &out, &name, &attempts, threads_per_job)?;
+                if let Err(e) = run_point(&pfsph, &out, &name, &attempts, threads_per_job) {
+                    // No further point: the sweep stops once the running ones end.
+                    if let Ok(mut q) = queue.lock() {
+                        q.clear();
+                    }
+                    return Err(e);
+                }
             }
         }));
     }
@@ -664,10 +674,85 @@ fn point_scene(
     Ok((toml::to_string(&t)?, cost))
 }
 
+/// File in a point's folder holding the stepping wall time (s) of the invocations before the
+/// last resume, which the run's own `summary.json` (this invocation only) does not count.
+const EARLIER_WALL: &str = "wall_seconds_before_resume";
+
+/// Exit status of `pfsph run` interrupted by a signal (it wrote a checkpoint).
+const INTERRUPTED_EXIT: i32 = 130;
+
+/// Where a point's folder stands when a sweep reaches it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum PointState {
+    /// Its `scene.toml` is one of the attempts' and the run completed: skip it.
+    Done,
+    /// The run of attempt `k` was interrupted (a signal, or the process killed) and left a
+    /// checkpoint of that scene: continue it with `pfsph run --resume`.
+    Resume(usize),
+    /// Nothing usable: start with the first attempt.
+    Fresh,
+}
+
+/// The state of the point in `dir` (`dir/scene.toml`, `dir/run/`) for these attempts. A run
+/// is resumable when the point's scene is attempt `k`'s, the run folder holds a checkpoint
+/// and the copy of that same scene the run made, and its `summary.json` is missing (the
+/// process was killed: the checkpoint is the last periodic one) or says "interrupted" (the
+/// checkpoint is the state at the signal). A failed run is not resumed: its ladder restarts.
+fn point_state(dir: &Path, attempts: &[Attempt]) -> PointState {
+    let run_dir = dir.join("run");
+    let Ok(scene) = std::fs::read_to_string(dir.join("scene.toml")) else {
+        return PointState::Fresh;
+    };
+    let Some(k) = attempts.iter().position(|a| a.scene == scene) else {
+        return PointState::Fresh;
+    };
+    let status = std::fs::read_to_string(run_dir.join("summary.json"))
+        .ok()
+        .map(|t| {
+            serde_json::from_str::<serde_json::Value>(&t)
+                .ok()
+                .and_then(|s| s["status"].as_str().map(str::to_string))
+                .unwrap_or_default()
+        });
+    match status.as_deref() {
+        Some("completed") => PointState::Done,
+        None | Some("interrupted")
+            if run_dir.join("checkpoint.bin").is_file()
+                && std::fs::read_to_string(run_dir.join("scene.toml"))
+                    .is_ok_and(|copy| copy == scene) =>
+        {
+            PointState::Resume(k)
+        }
+        _ => PointState::Fresh,
+    }
+}
+
+/// Stepping wall time (s) of the run in `run_dir` so far, for the record of a resumed point:
+/// its `summary.json`'s (an interrupted invocation) plus what earlier resumes recorded in
+/// [`EARLIER_WALL`]; 0 where the killed invocation left no summary.
+fn wall_before_resume(dir: &Path) -> f64 {
+    let earlier = read_earlier_wall(dir);
+    let this = std::fs::read_to_string(dir.join("run").join("summary.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+        .and_then(|s| s["wall_seconds"].as_f64())
+        .unwrap_or(0.0);
+    earlier + this
+}
+
+fn read_earlier_wall(dir: &Path) -> f64 {
+    std::fs::read_to_string(dir.join(EARLIER_WALL))
+        .ok()
+        .and_then(|t| t.trim().parse::<f64>().ok())
+        .filter(|w| w.is_finite() && *w >= 0.0)
+        .unwrap_or(0.0)
+}
+
 /// Run one point: the first attempt's scene, and, while the run stops on the density guard,
 /// the next attempt's. A failed attempt's folder is kept as
-/// `run_failed_mu<factor>[_shift<A>]`. A point whose `scene.toml` is one of the attempts' and whose run
-/// completed is skipped (resume).
+/// `run_failed_mu<factor>[_shift<A>]`. A point whose `scene.toml` is one of the attempts' and
+/// whose run completed is skipped; one whose run was interrupted continues from its
+/// checkpoint, bit for bit the run it would have been ([`point_state`]).
 fn run_point(
     pfsph: &Path,
     out: &Path,
@@ -679,17 +764,30 @@ fn run_point(
     std::fs::create_dir_all(&dir)?;
     let scene_path = dir.join("scene.toml");
     let run_dir = dir.join("run");
-    if let (Ok(old), Ok(summary)) = (
-        std::fs::read_to_string(&scene_path),
-        std::fs::read_to_string(run_dir.join("summary.json")),
-    ) && attempts.iter().any(|a| a.scene == old)
-        && summary.contains("\"status\": \"completed\"")
-    {
-        eprintln!("xtask validate: {name}: already done, skipped");
-        return Ok(());
-    }
-    for (k, attempt) in attempts.iter().enumerate() {
-        if k > 0 {
+    let (first, mut resume) = match point_state(&dir, attempts) {
+        PointState::Done => {
+            eprintln!("xtask validate: {name}: already done, skipped");
+            return Ok(());
+        }
+        PointState::Resume(k) => {
+            let wall = wall_before_resume(&dir);
+            std::fs::write(dir.join(EARLIER_WALL), format!("{wall}\n"))?;
+            eprintln!(
+                "xtask validate: {name}: continuing the interrupted run from its checkpoint ({wall:.0} s of stepping before)"
+            );
+            (k, true)
+        }
+        PointState::Fresh => {
+            match std::fs::remove_file(dir.join(EARLIER_WALL)) {
+                Ok(()) => {}
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+                Err(e) => return Err(e).context("removing the stale wall-time record"),
+            }
+            (0, false)
+        }
+    };
+    for (k, attempt) in attempts.iter().enumerate().skip(first) {
+        if k > first {
             let kept = dir.join(attempts[k - 1].failed_dir());
             if kept.exists() {
                 std::fs::remove_dir_all(&kept)
@@ -706,18 +804,32 @@ fn run_point(
                 kept.display()
             );
         }
-        std::fs::write(&scene_path, &attempt.scene)?;
+        let mut cmd = Command::new(pfsph);
+        cmd.arg("--threads").arg(threads.to_string()).arg("run");
+        if resume {
+            // The run folder's own copy of the scene, which its checkpoint was made from.
+            cmd.arg("--resume").arg(&run_dir);
+            resume = false;
+        } else {
+            std::fs::write(&scene_path, &attempt.scene)?;
+            if k > first {
+                std::fs::remove_file(dir.join(EARLIER_WALL)).ok();
+            }
+            cmd.arg(&scene_path).arg("--out").arg(&run_dir);
+        }
         let t0 = Instant::now();
-        let status = Command::new(pfsph)
-            .arg("--threads")
-            .arg(threads.to_string())
-            .arg("run")
-            .arg(&scene_path)
-            .arg("--out")
-            .arg(&run_dir)
+        let status = cmd
             .arg("--quiet")
             .status()
             .with_context(|| format!("running {}", pfsph.display()))?;
+        if status.code() == Some(INTERRUPTED_EXIT) {
+            // The run wrote its checkpoint; the sweep takes no further point.
+            bail!(
+                "{name}: interrupted after {:.0} s; the run's checkpoint is in {}: run the same command again to continue it",
+                t0.elapsed().as_secs_f64(),
+                run_dir.display()
+            );
+        }
         eprintln!(
             "xtask validate: {name}: {} in {:.0} s",
             if status.success() { "done" } else { "FAILED" },
@@ -813,7 +925,7 @@ fn collect(
             .iter()
             .map(|k| particles[*k].as_u64().unwrap_or(0))
             .sum(),
-        wall_seconds: num(&s["wall_seconds"]),
+        wall_seconds: num(&s["wall_seconds"]) + read_earlier_wall(&point_dir),
         status,
         profile,
         pattern: pattern.is_file().then_some(pattern),
@@ -1037,6 +1149,54 @@ mod tests {
             e,
             "unknown option `--fixed-fluid`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --plan"
         );
+    }
+
+    #[test]
+    fn an_interrupted_point_is_continued_from_its_checkpoint_and_its_wall_time_summed() {
+        let dir = std::env::temp_dir().join(format!("pfsph_xtask_resume_{}", std::process::id()));
+        let run = dir.join("run");
+        std::fs::create_dir_all(&run).unwrap();
+        let attempt = |scene: &str| Attempt {
+            scene: scene.into(),
+            viscosity: 1.0,
+            shifting: 1.0,
+        };
+        let attempts = [attempt("a = 1\n"), attempt("a = 2\n")];
+        let summary = |status: &str, wall: f64| {
+            let s = serde_json::json!({"status": status, "wall_seconds": wall});
+            std::fs::write(run.join("summary.json"), s.to_string()).unwrap();
+        };
+        // No scene yet, or a scene of no attempt (another grid or template): fresh.
+        assert_eq!(point_state(&dir, &attempts), PointState::Fresh);
+        std::fs::write(dir.join("scene.toml"), "a = 3\n").unwrap();
+        std::fs::write(run.join("scene.toml"), "a = 3\n").unwrap();
+        std::fs::write(run.join("checkpoint.bin"), b"ck").unwrap();
+        summary("interrupted", 5.0);
+        assert_eq!(point_state(&dir, &attempts), PointState::Fresh);
+        // The second attempt, interrupted: continued, with the interrupted invocation's time.
+        std::fs::write(dir.join("scene.toml"), "a = 2\n").unwrap();
+        std::fs::write(run.join("scene.toml"), "a = 2\n").unwrap();
+        assert_eq!(point_state(&dir, &attempts), PointState::Resume(1));
+        assert_eq!(wall_before_resume(&dir), 5.0);
+        std::fs::write(dir.join(EARLIER_WALL), "7.5\n").unwrap();
+        assert_eq!(wall_before_resume(&dir), 12.5);
+        // Killed without a summary: the periodic checkpoint is continued.
+        std::fs::remove_file(run.join("summary.json")).unwrap();
+        assert_eq!(point_state(&dir, &attempts), PointState::Resume(1));
+        assert_eq!(wall_before_resume(&dir), 7.5);
+        // No checkpoint, or one of another scene: fresh.
+        std::fs::write(run.join("scene.toml"), "a = 1\n").unwrap();
+        assert_eq!(point_state(&dir, &attempts), PointState::Fresh);
+        std::fs::write(run.join("scene.toml"), "a = 2\n").unwrap();
+        std::fs::remove_file(run.join("checkpoint.bin")).unwrap();
+        assert_eq!(point_state(&dir, &attempts), PointState::Fresh);
+        std::fs::write(run.join("checkpoint.bin"), b"ck").unwrap();
+        // A failed run is not continued (its ladder restarts); a completed one is done.
+        summary("failed", 3.0);
+        assert_eq!(point_state(&dir, &attempts), PointState::Fresh);
+        summary("completed", 3.0);
+        assert_eq!(point_state(&dir, &attempts), PointState::Done);
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

@@ -23,7 +23,11 @@ use pfsph_core::solver::Solver;
 use pfsph_io::output::{Column, CsvSeries};
 use pfsph_io::scene::DrainageSpec;
 use serde::Serialize;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+
+/// The analysis at breakthrough, kept beside the checkpoint so that a run resumed after
+/// breakthrough reports it (the checkpoint holds numbers only).
+pub const AT_BREAKTHROUGH: &str = "at_breakthrough.json";
 
 /// Weber number ρ v² ℓ/σ: the dynamic pressure of a flow at speed v over the capillary
 /// pressure of a droplet of size ℓ (∞ without interfacial tension).
@@ -105,6 +109,7 @@ pub struct DrainageMonitor<const D: usize> {
     pore_volume: f64,
     particle_volume: f64,
     invading0: usize,
+    out: PathBuf,
     breakthrough: Option<f64>,
     at_breakthrough: Option<AnalysisReport>,
     last: Option<AnalysisReport>,
@@ -132,12 +137,15 @@ fn columns() -> Vec<Column> {
 }
 
 impl<const D: usize> DrainageMonitor<D> {
-    /// A monitor for `solver` (initial state), writing `drainage.csv` into `out`.
+    /// A monitor for `solver` (the initial state, or the state a resumed run restarts from),
+    /// writing `drainage.csv` into `out`. `invading0` is [`initial_invading`] of the run's
+    /// initial state (not of a resumed state: the invaded volume counts from t = 0).
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         spec: DrainageSpec,
         flow: FlowInfo<D>,
         solver: &Solver<D>,
+        invading0: usize,
         sigma: f64,
         throat: f64,
         out: &Path,
@@ -161,7 +169,6 @@ impl<const D: usize> DrainageMonitor<D> {
             .product();
         let pore_volume = flow.porosity * (porous.1 - porous.0) * area;
         let particle_volume = 1.0 / solver.rest_number_density();
-        let invading0 = count_invading(solver, flow.injected_phase, flow.inlet.position);
         let every = spec.analysis_every.unwrap_or(end / 40.0);
         let path = out.join("drainage.csv");
         let series = if resume {
@@ -182,6 +189,7 @@ impl<const D: usize> DrainageMonitor<D> {
             pore_volume,
             particle_volume,
             invading0,
+            out: out.to_path_buf(),
             breakthrough: None,
             at_breakthrough: None,
             last: None,
@@ -218,13 +226,28 @@ impl<const D: usize> DrainageMonitor<D> {
         ]
     }
 
-    /// Restore [`DrainageMonitor::state`] (an empty slice leaves the fresh state).
-    pub fn restore(&mut self, state: &[f64]) {
+    /// Restore [`DrainageMonitor::state`] (an empty slice leaves the fresh state) and, past
+    /// breakthrough, the analysis then from [`AT_BREAKTHROUGH`] in the output folder.
+    pub fn restore(&mut self, state: &[f64]) -> Result<()> {
         if let [tb, v, next] = *state {
             self.breakthrough = tb.is_finite().then_some(tb);
             self.volume_at_breakthrough = v;
             self.next_analysis = next;
+            if let Some(tb) = self.breakthrough {
+                let path = self.out.join(AT_BREAKTHROUGH);
+                let text = std::fs::read_to_string(&path).with_context(|| {
+                    format!(
+                        "the checkpoint is past breakthrough (t = {tb:e} s) but its analysis {} cannot be read",
+                        path.display()
+                    )
+                })?;
+                self.at_breakthrough = Some(
+                    serde_json::from_str(&text)
+                        .with_context(|| format!("malformed {}", path.display()))?,
+                );
+            }
         }
+        Ok(())
     }
 
     /// The time of the next analysis (s), for the driver to land a step on.
@@ -251,6 +274,13 @@ impl<const D: usize> DrainageMonitor<D> {
                 self.breakthrough = Some(t);
                 self.volume_at_breakthrough = self.invaded_volume(solver);
                 self.analyse(solver)?;
+                if let Some(r) = &self.last {
+                    let text = serde_json::to_string_pretty(r)?;
+                    pfsph_io::output::write_atomically(&self.out.join(AT_BREAKTHROUGH), |w| {
+                        w.write_all(text.as_bytes())
+                    })
+                    .with_context(|| format!("writing {AT_BREAKTHROUGH}"))?;
+                }
                 self.at_breakthrough = self.last.clone();
             }
         }
@@ -371,6 +401,12 @@ impl<const D: usize> DrainageMonitor<D> {
             weber_particle: self.weber(solver.config().dx),
         })
     }
+}
+
+/// Invading fluid particles downstream of the inlet plane of `flow` in `solver`'s state: of
+/// the initial state, the origin the invaded volume counts from.
+pub fn initial_invading<const D: usize>(solver: &Solver<D>, flow: &FlowInfo<D>) -> usize {
+    count_invading(solver, flow.injected_phase, flow.inlet.position)
 }
 
 /// Invading fluid particles downstream of the inlet plane.

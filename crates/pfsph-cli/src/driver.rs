@@ -496,6 +496,11 @@ fn run_dim<const D: usize>(loaded: &LoadedScene, opts: &RunOptions) -> Result<Su
         .filter(|(ph, k)| **ph == 1 && **k == Kind::Fluid)
         .count();
 
+    // The invader already past the inlet at t = 0, which a drainage run's invaded volume
+    // counts from (taken before a resume replaces the initial state).
+    let invading0 = flow
+        .as_ref()
+        .map_or(0, |f| crate::drainage::initial_invading(&solver, f));
     // Fresh start or resume.
     let mut drainage_state: Vec<f64> = Vec::new();
     let resumed = if opts.resume {
@@ -511,7 +516,11 @@ fn run_dim<const D: usize>(loaded: &LoadedScene, opts: &RunOptions) -> Result<Su
     } else {
         // A fresh run in a reused directory: the diagnostics of an earlier failed run would
         // otherwise sit beside this run's results as if they were its own.
-        for stale in ["failed_state.csv", "last_good_state.csv"] {
+        for stale in [
+            "failed_state.csv",
+            "last_good_state.csv",
+            crate::drainage::AT_BREAKTHROUGH,
+        ] {
             match std::fs::remove_file(out.join(stale)) {
                 Ok(()) => {}
                 Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
@@ -580,13 +589,15 @@ fn run_dim<const D: usize>(loaded: &LoadedScene, opts: &RunOptions) -> Result<Su
                 spec.clone(),
                 *f,
                 &solver,
+                invading0,
                 sigma,
                 throat,
                 out,
                 resumed,
                 scene.time.end,
             )?;
-            m.restore(&drainage_state);
+            m.restore(&drainage_state)
+                .context("restoring the drainage monitor from the checkpoint")?;
             Some(m)
         }
         _ => None,
