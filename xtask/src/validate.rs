@@ -449,7 +449,8 @@ pub fn run(args: &[String]) -> Result<()> {
             .insert(key.into(), toml::Value::Integer(value));
     }
 
-    // The points, most expensive first so the pool finishes together.
+    // The points, listed most expensive first; the workers take them in that order
+    // ([`pop_order`]) so the pool finishes together.
     let mut points = Vec::new();
     for &lm in &tier.log_m {
         for &lc in &tier.log_ca {
@@ -492,7 +493,7 @@ pub fn run(args: &[String]) -> Result<()> {
         total_cost,
         out.display()
     );
-    let queue = Arc::new(Mutex::new(points.clone()));
+    let queue = Arc::new(Mutex::new(pop_order(&points, |p| p.4)));
     let threads_per_job =
         (std::thread::available_parallelism().map_or(2, |n| n.get()) / jobs).max(1);
     let started = Instant::now();
@@ -678,6 +679,15 @@ fn point_scene(
 /// last resume, which the run's own `summary.json` (this invocation only) does not count.
 const EARLIER_WALL: &str = "wall_seconds_before_resume";
 
+/// The work queue of `items` for workers that `pop()` from its end: sorted by ascending
+/// `cost`, so the most expensive item is taken first and the cheap ones fill in around it
+/// (longest processing time first: the pool finishes together).
+fn pop_order<T: Clone>(items: &[T], cost: impl Fn(&T) -> f64) -> Vec<T> {
+    let mut q = items.to_vec();
+    q.sort_by(|a, b| cost(a).total_cmp(&cost(b)));
+    q
+}
+
 /// Exit status of `pfsph run` interrupted by a signal (it wrote a checkpoint).
 const INTERRUPTED_EXIT: i32 = 130;
 
@@ -786,7 +796,8 @@ fn run_point(
             (0, false)
         }
     };
-    for (k, attempt) in attempts.iter().enumerate().skip(first) {
+    let mut k = first;
+    while let Some(attempt) = attempts.get(k) {
         if k > first {
             let kept = dir.join(attempts[k - 1].failed_dir());
             if kept.exists() {
@@ -806,10 +817,10 @@ fn run_point(
         }
         let mut cmd = Command::new(pfsph);
         cmd.arg("--threads").arg(threads.to_string()).arg("run");
-        if resume {
+        let resuming = std::mem::take(&mut resume);
+        if resuming {
             // The run folder's own copy of the scene, which its checkpoint was made from.
             cmd.arg("--resume").arg(&run_dir);
-            resume = false;
         } else {
             std::fs::write(&scene_path, &attempt.scene)?;
             if k > first {
@@ -830,6 +841,14 @@ fn run_point(
                 run_dir.display()
             );
         }
+        if resuming && !status.success() && point_state(&dir, attempts) == PointState::Resume(k) {
+            // The checkpoint could not be continued (pfsph printed why): this attempt afresh.
+            eprintln!(
+                "xtask validate: {name}: the interrupted run could not be continued from its checkpoint; starting it afresh"
+            );
+            std::fs::remove_file(dir.join(EARLIER_WALL)).ok();
+            continue;
+        }
         eprintln!(
             "xtask validate: {name}: {} in {:.0} s",
             if status.success() { "done" } else { "FAILED" },
@@ -838,6 +857,7 @@ fn run_point(
         if status.success() || !stopped_on_density_guard(&run_dir) {
             break;
         }
+        k += 1;
     }
     Ok(())
 }
@@ -1149,6 +1169,14 @@ mod tests {
             e,
             "unknown option `--fixed-fluid`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --plan"
         );
+    }
+
+    #[test]
+    fn the_workers_take_the_most_expensive_point_first() {
+        let points = [("a", 3.0), ("b", 10.0), ("c", 1.0), ("d", 5.0)];
+        let mut q = pop_order(&points, |p| p.1);
+        let taken: Vec<&str> = std::iter::from_fn(|| q.pop().map(|p| p.0)).collect();
+        assert_eq!(taken, ["b", "d", "a", "c"]);
     }
 
     #[test]
