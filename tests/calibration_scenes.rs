@@ -10,7 +10,7 @@
 
 mod common;
 
-use pfsph::cli::{RunOptions, RunStatus, Summary, run_scene};
+use pfsph::cli::{RunStatus, Summary, run_scene};
 use std::path::Path;
 
 fn run_text(name: &str, text: &str) -> Summary {
@@ -19,15 +19,7 @@ fn run_text(name: &str, text: &str) -> Summary {
     let file = out.join(format!("{name}.toml"));
     std::fs::write(&file, text).unwrap();
     let loaded = pfsph::io::scene::parse(text, &file).expect("scene loads");
-    let summary = run_scene(
-        &loaded,
-        &RunOptions {
-            out: out.join("run"),
-            quiet: true,
-            ..Default::default()
-        },
-    )
-    .expect("run succeeds");
+    let summary = run_scene(&loaded, &common::quiet(&out.join("run"))).expect("run succeeds");
     assert_eq!(summary.status, RunStatus::Completed);
     summary
 }
@@ -195,15 +187,7 @@ fn contact_angle_scene_reproduces_its_angle() {
     let loaded = pfsph::io::scene::load(&common::config("contact_angle.toml")).unwrap();
     let target = loaded.scene.interface.as_ref().unwrap().theta_deg;
     let out = common::out_dir("contact_angle_ci");
-    let s = run_scene(
-        &loaded,
-        &RunOptions {
-            out,
-            quiet: true,
-            ..Default::default()
-        },
-    )
-    .expect("run succeeds");
+    let s = run_scene(&loaded, &common::quiet(&out)).expect("run succeeds");
     assert_eq!(s.status, RunStatus::Completed);
     let mean = entry(&s, "contact angle, mean of 2 drops");
     assert!(

@@ -1,7 +1,7 @@
 //! Helpers for the end-to-end tests: paths independent of the working directory.
 #![allow(dead_code)]
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Repository root (where the root Cargo.toml lives).
 pub fn root() -> PathBuf {
@@ -18,4 +18,14 @@ pub fn out_dir(name: &str) -> PathBuf {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
     let _ = std::fs::remove_dir_all(&dir);
     dir
+}
+
+/// Options of a run into `out` without progress output (add `resume` or
+/// `interrupt_after_steps` with `..quiet(out)`).
+pub fn quiet(out: &Path) -> pfsph::cli::RunOptions {
+    pfsph::cli::RunOptions {
+        out: out.to_path_buf(),
+        quiet: true,
+        ..Default::default()
+    }
 }

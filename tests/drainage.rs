@@ -59,15 +59,7 @@ fn reference() -> &'static (Summary, PathBuf, PathBuf) {
     REF.get_or_init(|| {
         let (scene_path, out) = fresh_run("drainage_reduced");
         let loaded = pfsph::io::scene::load(&scene_path).expect("scene loads");
-        let summary = run_scene(
-            &loaded,
-            &RunOptions {
-                out: out.clone(),
-                quiet: true,
-                ..Default::default()
-            },
-        )
-        .expect("run succeeds");
+        let summary = run_scene(&loaded, &common::quiet(&out)).expect("run succeeds");
         (summary, out, scene_path)
     })
 }
@@ -202,10 +194,8 @@ fn a_drainage_run_resumed_before_or_after_breakthrough_reports_the_uninterrupted
         let first = run_scene(
             &loaded,
             &RunOptions {
-                out: out.clone(),
-                quiet: true,
                 interrupt_after_steps: Some(k),
-                ..Default::default()
+                ..common::quiet(&out)
             },
         )
         .expect("first part runs");
@@ -222,21 +212,19 @@ fn a_drainage_run_resumed_before_or_after_breakthrough_reports_the_uninterrupted
             first.time
         );
         let copy = pfsph::io::scene::load(&out.join("scene.toml")).expect("scene copy loads");
+        let resume = || {
+            let opts = RunOptions {
+                resume: true,
+                ..common::quiet(&out)
+            };
+            run_scene(&copy, &opts)
+        };
         if name == "after" {
             // Past breakthrough without its analysis: a clear error, and the folder still
             // resumes once the file is back.
             let kept = out.with_file_name("at_breakthrough.kept");
             std::fs::rename(out.join("at_breakthrough.json"), &kept).unwrap();
-            let err = run_scene(
-                &copy,
-                &RunOptions {
-                    out: out.clone(),
-                    quiet: true,
-                    resume: true,
-                    ..Default::default()
-                },
-            )
-            .expect_err("resume without at_breakthrough.json");
+            let err = resume().expect_err("resume without at_breakthrough.json");
             let msg = format!("{err:#}");
             assert!(
                 msg.starts_with(&format!(
@@ -247,16 +235,7 @@ fn a_drainage_run_resumed_before_or_after_breakthrough_reports_the_uninterrupted
             );
             std::fs::rename(&kept, out.join("at_breakthrough.json")).unwrap();
         }
-        let resumed = run_scene(
-            &copy,
-            &RunOptions {
-                out: out.clone(),
-                quiet: true,
-                resume: true,
-                ..Default::default()
-            },
-        )
-        .expect("resumed run");
+        let resumed = resume().expect("resumed run");
         assert_eq!(
             resumed.status,
             RunStatus::Completed,

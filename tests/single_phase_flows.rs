@@ -4,20 +4,12 @@
 
 mod common;
 
-use pfsph::cli::{RunOptions, RunStatus, run_scene};
+use pfsph::cli::{RunStatus, run_scene};
 
 fn run(config: &str) -> pfsph::cli::Summary {
     let loaded = pfsph::io::scene::load(&common::config(config)).expect("scene loads");
     let out = common::out_dir(config);
-    let summary = run_scene(
-        &loaded,
-        &RunOptions {
-            out: out.clone(),
-            quiet: true,
-            ..Default::default()
-        },
-    )
-    .expect("run succeeds");
+    let summary = run_scene(&loaded, &common::quiet(&out)).expect("run succeeds");
     // The files users open exist.
     for f in [
         "summary.json",
