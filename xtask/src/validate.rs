@@ -716,14 +716,11 @@ fn point_state(dir: &Path, attempts: &[Attempt]) -> PointState {
     let Some(k) = attempts.iter().position(|a| a.scene == scene) else {
         return PointState::Fresh;
     };
-    let status = std::fs::read_to_string(run_dir.join("summary.json"))
-        .ok()
-        .map(|t| {
-            serde_json::from_str::<serde_json::Value>(&t)
-                .ok()
-                .and_then(|s| s["status"].as_str().map(str::to_string))
-                .unwrap_or_default()
-        });
+    let status = run_dir.join("summary.json").is_file().then(|| {
+        read_summary(&run_dir)
+            .and_then(|s| s["status"].as_str().map(str::to_string))
+            .unwrap_or_default()
+    });
     match status.as_deref() {
         Some("completed") => PointState::Done,
         None | Some("interrupted")
@@ -742,9 +739,7 @@ fn point_state(dir: &Path, attempts: &[Attempt]) -> PointState {
 /// [`EARLIER_WALL`]; 0 where the killed invocation left no summary.
 fn wall_before_resume(dir: &Path) -> f64 {
     let earlier = read_earlier_wall(dir);
-    let this = std::fs::read_to_string(dir.join("run").join("summary.json"))
-        .ok()
-        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+    let this = read_summary(&dir.join("run"))
         .and_then(|s| s["wall_seconds"].as_f64())
         .unwrap_or(0.0);
     earlier + this
@@ -787,14 +782,7 @@ fn run_point(
             );
             (k, true)
         }
-        PointState::Fresh => {
-            match std::fs::remove_file(dir.join(EARLIER_WALL)) {
-                Ok(()) => {}
-                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
-                Err(e) => return Err(e).context("removing the stale wall-time record"),
-            }
-            (0, false)
-        }
+        PointState::Fresh => (0, false),
     };
     let mut k = first;
     while let Some(attempt) = attempts.get(k) {
@@ -822,10 +810,13 @@ fn run_point(
             // The run folder's own copy of the scene, which its checkpoint was made from.
             cmd.arg("--resume").arg(&run_dir);
         } else {
-            std::fs::write(&scene_path, &attempt.scene)?;
-            if k > first {
-                std::fs::remove_file(dir.join(EARLIER_WALL)).ok();
+            // A run from t = 0: the earlier invocations' time is not this run's.
+            match std::fs::remove_file(dir.join(EARLIER_WALL)) {
+                Ok(()) => {}
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+                Err(e) => return Err(e).context("removing the stale wall-time record"),
             }
+            std::fs::write(&scene_path, &attempt.scene)?;
             cmd.arg(&scene_path).arg("--out").arg(&run_dir);
         }
         let t0 = Instant::now();
@@ -846,7 +837,6 @@ fn run_point(
             eprintln!(
                 "xtask validate: {name}: the interrupted run could not be continued from its checkpoint; starting it afresh"
             );
-            std::fs::remove_file(dir.join(EARLIER_WALL)).ok();
             continue;
         }
         eprintln!(
@@ -862,11 +852,15 @@ fn run_point(
     Ok(())
 }
 
+/// The run's `summary.json` in `run_dir`, parsed (None if missing or unreadable).
+fn read_summary(run_dir: &Path) -> Option<serde_json::Value> {
+    let text = std::fs::read_to_string(run_dir.join("summary.json")).ok()?;
+    serde_json::from_str(&text).ok()
+}
+
 /// Whether the run in `run_dir` stopped on the density guard (its `summary.json` error).
 fn stopped_on_density_guard(run_dir: &Path) -> bool {
-    std::fs::read_to_string(run_dir.join("summary.json"))
-        .ok()
-        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+    read_summary(run_dir)
         .and_then(|s| s["error"].as_str().map(|e| e.contains("density excursion")))
         .unwrap_or(false)
 }
@@ -886,8 +880,7 @@ fn collect(
     let scene = std::fs::read_to_string(point_dir.join("scene.toml")).unwrap_or_default();
     let attempt = attempts.iter().position(|a| a.scene == scene).unwrap_or(0);
     let dir = point_dir.join("run");
-    let text = std::fs::read_to_string(dir.join("summary.json")).unwrap_or_default();
-    let s: serde_json::Value = serde_json::from_str(&text).unwrap_or(serde_json::Value::Null);
+    let s = read_summary(&dir).unwrap_or(serde_json::Value::Null);
     let d = &s["drainage"];
     let at = if d["at_breakthrough"].is_null() {
         &d["at_end"]
