@@ -274,7 +274,7 @@ fn a_drainage_run_resumed_before_or_after_breakthrough_reports_the_uninterrupted
 fn baselines_grow_on_the_region_a_drainage_run_analyses() {
     let loaded = pfsph::io::scene::load(&common::config("drainage.toml")).expect("scene loads");
     let (pattern, report) =
-        pfsph::cli::commands::baseline::baseline(&loaded, "compact", 1).expect("baseline");
+        pfsph::cli::commands::baseline::baseline(&loaded, "compact", 1, None).expect("baseline");
     let g = &report.grid;
     assert!(
         (g.origin[0] - 4.0e-5).abs() < 1e-12,
@@ -287,5 +287,41 @@ fn baselines_grow_on_the_region_a_drainage_run_analyses() {
         report.swept_saturation > 0.9,
         "compact growth fills {} of the pore space",
         report.swept_saturation
+    );
+}
+
+/// `pfsph baseline --model ipt --noise 0`: the thresholds are the medium's own entry
+/// pressures, so the pattern no longer depends on the seed (quasi-static drainage of this
+/// one pore space), while the default spread (η = 0.3) gives each seed its own pattern.
+/// `--noise` with another model, and a negative spread, are errors that name the option.
+#[test]
+fn ipt_without_noise_is_the_media_own_quasi_static_drainage() {
+    let loaded = pfsph::io::scene::load(&common::config("drainage.toml")).expect("scene loads");
+    let run = |seed, noise| {
+        pfsph::cli::commands::baseline::baseline(&loaded, "ipt", seed, noise).expect("baseline")
+    };
+    let (a, ra) = run(1, Some(0.0));
+    let (b, _) = run(7, Some(0.0));
+    assert!(a.breakthrough);
+    assert_eq!(a.grid, b.grid, "η = 0: the seed must not matter");
+    let (c, _) = run(1, None);
+    let (d, _) = run(7, None);
+    assert_ne!(c.grid, d.grid, "η = 0.3: two seeds must differ");
+    assert!(
+        ra.swept_saturation > 0.0 && ra.swept_saturation < 1.0,
+        "swept saturation {}",
+        ra.swept_saturation
+    );
+    let err = pfsph::cli::commands::baseline::baseline(&loaded, "dla", 1, Some(0.0))
+        .expect_err("--noise with dla");
+    assert_eq!(
+        err.to_string(),
+        "--noise: applies to --model ipt only (the spread of its pore radii), not to --model dla"
+    );
+    let err = pfsph::cli::commands::baseline::baseline(&loaded, "ipt", 1, Some(-1.0))
+        .expect_err("negative noise");
+    assert_eq!(
+        err.to_string(),
+        "--noise: must be a finite number ≥ 0 (0: no noise), got -1"
     );
 }

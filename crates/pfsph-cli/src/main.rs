@@ -112,6 +112,10 @@ enum Command {
         /// Random seed.
         #[arg(long, default_value_t = 1)]
         seed: u64,
+        /// IPT only: relative spread η of the pore radii (default 0.3); 0 invades in the
+        /// order of the medium's own entry pressures (its quasi-static drainage).
+        #[arg(long)]
+        noise: Option<f64>,
         /// Write the pattern as a PNG.
         #[arg(long)]
         png: Option<PathBuf>,
@@ -268,11 +272,13 @@ fn real_main() -> Result<ExitCode> {
             model,
             scene,
             seed,
+            noise,
             png,
             json,
         } => {
             let loaded = pfsph_io::scene::load(&scene)?;
-            let (pattern, r) = pfsph_cli::commands::baseline::baseline(&loaded, &model, seed)?;
+            let (pattern, r) =
+                pfsph_cli::commands::baseline::baseline(&loaded, &model, seed, noise)?;
             if let Some(p) = png {
                 pfsph_analysis::raster::write_png(&pattern.grid, &p)?;
             }

@@ -2,6 +2,13 @@
 //! (diffusion-limited aggregation, invasion percolation with trapping, compact growth) on the
 //! scene's porous medium, rasterised at the scene's Δx over the porous region (the manifolds
 //! left out, as in a drainage run's analysis), stopped at breakthrough, analysed.
+//!
+//! `--noise η` (IPT only) sets the relative spread of IPT's pore radii (default 0.3, see
+//! `pfsph_analysis::baselines::ipt`). With η = 0 the thresholds are the medium's own
+//! Young–Laplace entry pressures, p ∝ 1/ℓ with ℓ the local thickness, and the seed no
+//! longer matters: the invasion is the quasi-static (Ca → 0) drainage of this one pore
+//! space, the limit a simulated drainage of the same medium approaches as Ca falls
+//! (Lenormand, Touboul & Zarcone 1988).
 
 use anyhow::{Context, Result, bail};
 use pfsph_analysis::baselines::{
@@ -11,12 +18,20 @@ use pfsph_analysis::{AnalysisOptions, AnalysisReport, analyze};
 use pfsph_io::scene::LoadedScene;
 
 /// Run a baseline on the scene's medium; returns the pattern and its analysis.
+/// `ipt_noise`: IPT's relative spread η of the pore radii (`None`: the default, 0.3);
+/// an error for the other models.
 pub fn baseline(
     loaded: &LoadedScene,
     model: &str,
     seed: u64,
+    ipt_noise: Option<f64>,
 ) -> Result<(BaselinePattern, AnalysisReport)> {
     let model: BaselineModel = model.parse()?;
+    if ipt_noise.is_some() && model != BaselineModel::Ipt {
+        bail!(
+            "--noise: applies to --model ipt only (the spread of its pore radii), not to --model {model}"
+        );
+    }
     let Some(spec) = &loaded.scene.geometry.medium else {
         bail!(
             "{}: key `geometry.medium`: missing: baselines run on a porous medium ([geometry.medium])",
@@ -33,11 +48,17 @@ pub fn baseline(
     let mask = medium.rasterize_region(medium.porous_region(), cell)?;
     let solid = SolidMask::new(mask.nx(), mask.ny(), mask.data().to_vec())?;
     let origin = mask.origin();
-    let opts = BaselineOptions {
+    let mut opts = BaselineOptions {
         cell_size: cell,
         origin: [origin[0], origin[1]],
         ..BaselineOptions::default()
     };
+    if let Some(eta) = ipt_noise {
+        if !(eta.is_finite() && eta >= 0.0) {
+            bail!("--noise: must be a finite number ≥ 0 (0: no noise), got {eta}");
+        }
+        opts.ipt.noise = eta;
+    }
     let pattern = run_baseline(model, &solid, seed, &opts)?;
     let report = analyze(&pattern.grid, &AnalysisOptions::default())?;
     Ok((pattern, report))
