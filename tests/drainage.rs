@@ -124,6 +124,13 @@ fn reduced_drainage_stops_at_breakthrough_with_consistent_balances() {
         d.weber_particle
     );
     assert!(d.weber_particle < d.weber);
+    // Particle capillary number μ_max v Δx/(σ w) = We_Δx/Re at M = 1 (ρ v w = Re μ_min).
+    assert!(
+        (d.capillary_particle * d.reynolds / d.weber_particle - 1.0).abs() < 1e-12,
+        "Ca_dx {} against We_dx/Re {}",
+        d.capillary_particle,
+        d.weber_particle / d.reynolds
+    );
 
     // Observables at breakthrough in range.
     let b = d
@@ -323,5 +330,75 @@ fn ipt_without_noise_is_the_media_own_quasi_static_drainage() {
     assert_eq!(
         err.to_string(),
         "--noise: must be a finite number ≥ 0 (0: no noise), got -1"
+    );
+}
+
+/// The set-up warns about breakup below Δx by the viscous stress (particle capillary number
+/// μ_max vΔx/(σw) > 1) where the inertia alone would not: the default scene at M = 0.1 and
+/// Ca = 1 with water of 0.2 Pa s (Ca_w = 10, v = 1 m/s, We_Δx = 0.25) warns with that
+/// number and not the Weber one; the default scene (Ca = 10^-2, M = 1) warns with neither.
+#[test]
+fn the_set_up_warns_when_the_viscous_stress_can_tear_particles_off_the_invader() {
+    let text = std::fs::read_to_string(common::config("drainage.toml")).expect("drainage.toml");
+    let edits = [
+        (
+            "viscosity = 9.0e-4          # Pa",
+            "viscosity = 0.2             # Pa",
+        ),
+        (
+            "viscosity_ratio = 1.0       # M",
+            "viscosity_ratio = 0.1       # M",
+        ),
+        (
+            "capillary_number = 1.0e-2   # Ca",
+            "capillary_number = 1.0      # Ca",
+        ),
+    ];
+    let mut edited = text.clone();
+    for (from, to) in edits {
+        assert_eq!(
+            edited.matches(from).count(),
+            1,
+            "drainage.toml changed shape: {from}"
+        );
+        edited = edited.replace(from, to);
+    }
+    let dir = common::out_dir("drainage_viscous_breakup");
+    std::fs::create_dir_all(&dir).unwrap();
+    let notes = |name: &str, text: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        let loaded = pfsph::io::scene::load(&path).expect("scene loads");
+        pfsph::cli::setup::setup::<2>(&loaded)
+            .expect("setup")
+            .info
+            .notes
+    };
+    let fast = notes("fast.toml", &edited);
+    let viscous: Vec<&String> = fast
+        .iter()
+        .filter(|n| {
+            n.starts_with("warning: the particle capillary number μvΔx/(σw) of the injection is ")
+        })
+        .collect();
+    assert_eq!(viscous.len(), 1, "{fast:?}");
+    // Ca_w Δx/w with Ca_w = 10, Δx = 5 µm and the narrowest throat above 12.8 µm (the ±12 %
+    // post disorder) and below the nominal 20 µm: between 2.5 and 3.9.
+    let value: f64 = viscous[0]
+        .trim_start_matches("warning: the particle capillary number μvΔx/(σw) of the injection is ")
+        .split(' ')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(value > 2.5 && value < 3.9, "Ca_dx {value}");
+    assert!(
+        !fast.iter().any(|n| n.contains("particle Weber number")),
+        "{fast:?}"
+    );
+    let default = notes("default.toml", &text);
+    assert!(
+        !default.iter().any(|n| n.contains("particle capillary number") || n.contains("particle Weber number")),
+        "{default:?}"
     );
 }

@@ -201,6 +201,9 @@ pub struct PointResult {
     pub reynolds: f64,
     /// Particle Weber number ρ v² Δx/σ (NaN in summaries written before it was added).
     pub weber_particle: f64,
+    /// Particle capillary number μ_max v Δx/(σ w) on the narrowest throat (NaN in summaries
+    /// written before it was added).
+    pub capillary_particle: f64,
     /// Share of the invader at breakthrough in detached fragments of one or two cells
     /// (particles): droplets below the resolution (NaN if not measured).
     pub unresolved_fraction: f64,
@@ -869,6 +872,18 @@ fn num(v: &serde_json::Value) -> f64 {
     v.as_f64().unwrap_or(f64::NAN)
 }
 
+/// The particle capillary number μ_max v Δx/(σ w) of a drainage summary; in one written
+/// before it was recorded, from its other numbers: We_Δx/Re · μ_max/μ_min, with
+/// We_Δx = ρ v² Δx/σ, Re = ρ v w/μ_min and μ_max/μ_min = max(M, 1/M) (NaN without them).
+fn capillary_particle(d: &serde_json::Value) -> f64 {
+    let recorded = num(&d["capillary_particle"]);
+    if recorded.is_finite() {
+        return recorded;
+    }
+    let m = num(&d["m"]);
+    num(&d["weber_particle"]) / num(&d["reynolds"]) * m.max(1.0 / m)
+}
+
 fn collect(
     out: &Path,
     name: &str,
@@ -929,6 +944,7 @@ fn collect(
         breakthrough_time: num(&d["breakthrough_time"]),
         reynolds: num(&d["reynolds"]),
         weber_particle: num(&d["weber_particle"]),
+        capillary_particle: capillary_particle(d),
         unresolved_fraction: num(&at["fragments"]["unresolved_fraction"]),
         viscosity_factor: attempts.get(attempt).map_or(f64::NAN, |a| a.viscosity),
         shifting: attempts.get(attempt).map_or(f64::NAN, |a| a.shifting),
@@ -947,11 +963,11 @@ fn collect(
 
 fn write_csv(path: &Path, results: &[PointResult]) -> Result<()> {
     let mut s = String::from(
-        "log_m,log_ca,m,ca,log_ca_measured,ca_measured,regime,saturation_breakthrough,fractal_dimension,trapped_fraction,front_width_m,fingers,film_fill,film_reach,breakthrough_time_s,reynolds,weber_particle,unresolved_fraction,viscosity_factor,shifting,attempts,steps,particles,wall_seconds,status\n",
+        "log_m,log_ca,m,ca,log_ca_measured,ca_measured,regime,saturation_breakthrough,fractal_dimension,trapped_fraction,front_width_m,fingers,film_fill,film_reach,breakthrough_time_s,reynolds,weber_particle,capillary_particle,unresolved_fraction,viscosity_factor,shifting,attempts,steps,particles,wall_seconds,status\n",
     );
     for r in results {
         s.push_str(&format!(
-            "{},{},{:e},{:e},{:.4},{:e},{},{:.4},{:.4},{:.4},{:e},{},{:.4},{:.4},{:e},{:.3},{:.4},{:.4},{},{},{},{},{},{:.1},\"{}\"\n",
+            "{},{},{:e},{:e},{:.4},{:e},{},{:.4},{:.4},{:.4},{:e},{},{:.4},{:.4},{:e},{:.3},{:.4},{:.4},{:.4},{},{},{},{},{},{:.1},\"{}\"\n",
             r.log_m,
             r.log_ca,
             r.m,
@@ -969,6 +985,7 @@ fn write_csv(path: &Path, results: &[PointResult]) -> Result<()> {
             r.breakthrough_time,
             r.reynolds,
             r.weber_particle,
+            r.capillary_particle,
             r.unresolved_fraction,
             r.viscosity_factor,
             r.shifting,
@@ -1235,5 +1252,24 @@ mod tests {
         std::fs::remove_file(dir.join("summary.json")).unwrap();
         assert!(!stopped_on_density_guard(&dir));
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// The particle capillary number as recorded, or in an older summary from We_Δx, Re and
+    /// M: the full micromodel's M = 0.1, Ca = 1 control (summary numbers as written; Ca_w =
+    /// 10 through its 13.73 µm narrowest throat at Δx = 5 µm gives 10 × 5/13.73 = 3.643).
+    #[test]
+    fn the_particle_capillary_number_is_read_or_derived_from_the_summary() {
+        let older = serde_json::json!({
+            "m": 0.1,
+            "reynolds": 0.23333927367324866,
+            "weber_particle": 0.08500000000000006,
+        });
+        let w = 5e-6 * 0.23333927367324872 / 0.08500000000000006; // Δx · We/We_Δx
+        let ca = capillary_particle(&older);
+        assert!((ca - 10.0 * 5e-6 / w).abs() < 1e-9, "{ca}");
+        assert!((ca - 3.643).abs() < 1e-3, "{ca}");
+        let recorded = serde_json::json!({"capillary_particle": 0.5, "m": 0.1, "reynolds": 1.0, "weber_particle": 1.0});
+        assert_eq!(capillary_particle(&recorded), 0.5);
+        assert!(capillary_particle(&serde_json::json!({})).is_nan());
     }
 }

@@ -13,7 +13,7 @@
 
 use crate::inflow::FlowInfo;
 use anyhow::{Context, Result};
-use pfsph_analysis::observables::BREAKUP_PARTICLE_WEBER;
+use pfsph_analysis::observables::{BREAKUP_PARTICLE_CAPILLARY, BREAKUP_PARTICLE_WEBER};
 use pfsph_analysis::raster::{
     Kind as AKind, ParticleData, Phase as APhase, RasterOptions, rasterise_particles,
 };
@@ -48,6 +48,29 @@ pub fn breakup_warning(rho: f64, v: f64, dx: f64, sigma: f64) -> Option<String> 
     (sigma > 0.0 && we > BREAKUP_PARTICLE_WEBER).then(|| {
         format!(
             "warning: the particle Weber number ρv²Δx/σ of the injection is {we:.3} (> {BREAKUP_PARTICLE_WEBER}) at the pore velocity {v:.4e} m/s: the flow can tear droplets smaller than the particle spacing Δx = {dx:e} m off the invader, which no interface holds together, so the pattern may not be resolved (lower the rate or the density, or refine Δx; the drainage analysis counts them in `fragments`)"
+        )
+    })
+}
+
+/// Particle capillary number μ v Δx/(σ w): the viscous stress μ v/w of a flow at speed v
+/// through a throat of width w over the capillary pressure σ/Δx of a particle-sized droplet
+/// (∞ without interfacial tension).
+pub fn particle_capillary(mu: f64, v: f64, dx: f64, w: f64, sigma: f64) -> f64 {
+    mu * v * dx / (sigma * w)
+}
+
+/// The set-up's warning when the particle capillary number μ_max v Δx/(σ w) of the
+/// injection (μ_max the larger viscosity, v the mean pore velocity, w the narrowest throat)
+/// exceeds [`BREAKUP_PARTICLE_CAPILLARY`]: a sheared drop breaks above a critical capillary
+/// number of order 1 (Grace 1982), so above it the viscous stress can tear droplets below
+/// Δx off the invader whatever the inertia. Measured on the full micromodel
+/// (docs/validation.md): at Ca_Δx 3.6 the same 4.6–4.7 % of the invader in one- and
+/// two-particle fragments at We_Δx 0.085 and 0.5.
+pub fn viscous_breakup_warning(mu: f64, v: f64, dx: f64, w: f64, sigma: f64) -> Option<String> {
+    let ca = particle_capillary(mu, v, dx, w, sigma);
+    (sigma > 0.0 && w > 0.0 && ca > BREAKUP_PARTICLE_CAPILLARY).then(|| {
+        format!(
+            "warning: the particle capillary number μvΔx/(σw) of the injection is {ca:.3} (> {BREAKUP_PARTICLE_CAPILLARY}) with the larger viscosity μ = {mu:e} Pa s, the pore velocity {v:.4e} m/s and the narrowest throat w = {w:e} m: the viscous stress can tear droplets smaller than the particle spacing Δx = {dx:e} m off the invader, which no interface holds together, so the pattern may not be resolved (lower the rate or the viscosities, or refine Δx; the drainage analysis counts them in `fragments`)"
         )
     })
 }
@@ -93,6 +116,10 @@ pub struct DrainageSummary {
     /// droplets of one or two particles off the invader, below the resolution of the
     /// interface (the `fragments` of the analysis count them; docs/validation.md).
     pub weber_particle: f64,
+    /// Particle capillary number μ_max v Δx/(σ w) on the narrowest throat w: above
+    /// [`BREAKUP_PARTICLE_CAPILLARY`] the viscous stress can tear droplets of one or two
+    /// particles off the invader (the `fragments` of the analysis count them).
+    pub capillary_particle: f64,
 }
 
 /// See the module documentation.
@@ -399,6 +426,13 @@ impl<const D: usize> DrainageMonitor<D> {
             reynolds: self.rho_min * self.flow.pore_velocity * self.throat / mu_min,
             weber: self.weber(self.throat),
             weber_particle: self.weber(solver.config().dx),
+            capillary_particle: particle_capillary(
+                self.mu_n.max(self.mu_w),
+                self.flow.pore_velocity,
+                solver.config().dx,
+                self.throat,
+                self.sigma,
+            ),
         })
     }
 }
@@ -434,5 +468,28 @@ mod tests {
         );
         assert_eq!(breakup_warning(1000.0, 1.0, 5e-6, 0.02), None);
         assert_eq!(breakup_warning(1000.0, v, 5e-6, 0.0), None);
+    }
+
+    /// A resident fluid of 10 mPa s at v = 20 m/s with σ = 0.02 N/m (Ca_w = 10, as in the
+    /// full micromodel's M = 0.1, Ca = 1 points) through a 13.7 µm throat at Δx = 5 µm:
+    /// Ca_Δx = 10 × 5/13.7 = 3.65 and the warning; at a tenth of the speed (0.365) none, nor
+    /// without interfacial tension or a throat.
+    #[test]
+    fn the_viscous_breakup_warning_names_the_particle_capillary_number() {
+        let ca = particle_capillary(1e-2, 20.0, 5e-6, 13.7e-6, 0.02);
+        assert!((ca - 10.0 * 5.0 / 13.7).abs() < 1e-12, "{ca}");
+        assert_eq!(
+            viscous_breakup_warning(1e-2, 20.0, 5e-6, 13.7e-6, 0.02).unwrap(),
+            "warning: the particle capillary number μvΔx/(σw) of the injection is 3.650 (> 1) with the larger viscosity μ = 1e-2 Pa s, the pore velocity 2.0000e1 m/s and the narrowest throat w = 1.37e-5 m: the viscous stress can tear droplets smaller than the particle spacing Δx = 5e-6 m off the invader, which no interface holds together, so the pattern may not be resolved (lower the rate or the viscosities, or refine Δx; the drainage analysis counts them in `fragments`)"
+        );
+        assert_eq!(
+            viscous_breakup_warning(1e-2, 2.0, 5e-6, 13.7e-6, 0.02),
+            None
+        );
+        assert_eq!(
+            viscous_breakup_warning(1e-2, 20.0, 5e-6, 13.7e-6, 0.0),
+            None
+        );
+        assert_eq!(viscous_breakup_warning(1e-2, 20.0, 5e-6, 0.0, 0.02), None);
     }
 }

@@ -685,6 +685,14 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
     {
         notes.push(w);
     }
+    // ... and its particle capillary number on the narrowest throat.
+    if s.inflow.is_some()
+        && let Some(w) = throat_min.and_then(|w| {
+            crate::drainage::viscous_breakup_warning(mu_max, inflow_pore_velocity, dx, w, sigma)
+        })
+    {
+        notes.push(w);
+    }
     // The energy guard, where nothing feeds energy in (crate::energy_budget).
     let energy_input = g.norm() > 0.0
         || s.inflow.is_some()

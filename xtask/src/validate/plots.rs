@@ -11,7 +11,7 @@
 use super::baselines::{Ensemble, spread};
 use super::{PointResult, Tier};
 use anyhow::{Context, Result};
-use pfsph_analysis::observables::BREAKUP_PARTICLE_WEBER;
+use pfsph_analysis::observables::{BREAKUP_PARTICLE_CAPILLARY, BREAKUP_PARTICLE_WEBER};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -161,9 +161,9 @@ where
             .label(regime.replace('_', " "))
             .legend(move |(x, y)| Circle::new((x, y), 6, c.filled()));
     }
-    // A ring around every point whose particle Weber number is above the breakup threshold:
-    // its regime is partly that of droplets below Δx (the report's "Resolution of the
-    // interface").
+    // A ring around every point whose particle Weber or capillary number is above its breakup
+    // threshold: its regime is partly that of droplets below Δx (the report's "Resolution of
+    // the interface").
     let torn = unresolved_points(results);
     if !torn.is_empty() {
         chart
@@ -172,7 +172,9 @@ where
                     .map(|&(x, y)| Circle::new((x, y), 13, BLACK.stroke_width(3))),
             )
             .map_err(|e| anyhow::anyhow!("{e:?}"))?
-            .label(format!("not resolved (We_Δx > {BREAKUP_PARTICLE_WEBER})"))
+            .label(format!(
+                "not resolved (We_Δx > {BREAKUP_PARTICLE_WEBER} or Ca_Δx > {BREAKUP_PARTICLE_CAPILLARY})"
+            ))
             .legend(|(x, y)| Circle::new((x, y), 7, BLACK.stroke_width(2)));
     }
     chart
@@ -200,11 +202,12 @@ fn diagram_position(r: &PointResult) -> (f64, f64) {
     )
 }
 
-/// Whether a point is above the breakup threshold, `weber_particle >
-/// BREAKUP_PARTICLE_WEBER` (a summary without a Weber number, NaN, is not): the one test
-/// behind the diagram's rings and the report's "Resolution of the interface".
+/// Whether a point is above a breakup threshold, inertial (`weber_particle >
+/// BREAKUP_PARTICLE_WEBER`) or viscous (`capillary_particle > BREAKUP_PARTICLE_CAPILLARY`;
+/// a summary without the number, NaN, is not): the one test behind the diagram's rings and
+/// the report's "Resolution of the interface".
 fn torn_below_dx(r: &PointResult) -> bool {
-    r.weber_particle > BREAKUP_PARTICLE_WEBER
+    r.weber_particle > BREAKUP_PARTICLE_WEBER || r.capillary_particle > BREAKUP_PARTICLE_CAPILLARY
 }
 
 /// The diagram positions of the points [`torn_below_dx`].
@@ -524,11 +527,12 @@ pub fn report(
 }
 
 /// Which points can be torn into droplets below the particle spacing: those whose particle
-/// Weber number exceeds [`BREAKUP_PARTICLE_WEBER`], with the share of their invader measured
-/// in one- and two-particle fragments, and the largest share among the others.
+/// Weber number exceeds [`BREAKUP_PARTICLE_WEBER`] or whose particle capillary number exceeds
+/// [`BREAKUP_PARTICLE_CAPILLARY`], with the share of their invader measured in one- and
+/// two-particle fragments, and the largest share among the others.
 fn resolution_section(results: &[PointResult]) -> String {
     let mut s = format!(
-        "\n## Resolution of the interface\n\nThe particle Weber number We_Δx = ρ v² Δx/σ compares the dynamic pressure of the injection with the capillary pressure of a droplet one particle across. A droplet resists inertial breakup up to a critical Weber number of order 1 to 10 (Hinze 1955), so above We_Δx = {BREAKUP_PARTICLE_WEBER}, the low end, the flow can tear droplets smaller than Δx off the invader, which the pair forces do not hold together; such a point is not resolved at this Δx, and its pattern and regime are partly those of a spray of particles. `fragments` in each point's summary measures it: the share of the invader at breakthrough in detached fragments of one or two raster cells of Δx (docs/validation.md, \"The experiment's protocol\").\n\n"
+        "\n## Resolution of the interface\n\nTwo numbers compare the stresses of the flow with the capillary pressure σ/Δx of a droplet one particle across. The particle Weber number We_Δx = ρ v² Δx/σ takes the dynamic pressure: a droplet resists inertial breakup up to a critical Weber number of order 1 to 10 (Hinze 1955). The particle capillary number Ca_Δx = μ_max v Δx/(σ w) takes the viscous stress of the flow through the narrowest throat w: a sheared drop breaks above a critical capillary number of order 1 (Grace 1982). Above We_Δx = {BREAKUP_PARTICLE_WEBER} or Ca_Δx = {BREAKUP_PARTICLE_CAPILLARY}, the low ends, the flow can tear droplets smaller than Δx off the invader, which the pair forces do not hold together; such a point is not resolved at this Δx, and its pattern and regime are partly those of a spray of particles. `fragments` in each point's summary measures it: the share of the invader at breakthrough in detached fragments of one or two raster cells of Δx (docs/validation.md, \"The experiment's protocol\" and the full micromodel's M = 0.1 row).\n\n"
     );
     if results.iter().all(|r| !r.weber_particle.is_finite()) {
         s.push_str("(not measured: summaries written before the Weber numbers were)\n");
@@ -540,8 +544,13 @@ fn resolution_section(results: &[PointResult]) -> String {
         .partition(|r| torn_below_dx(r));
     for r in &torn {
         s.push_str(&format!(
-            "- log M {:+.1}, log Ca {:+.1} ({}): We_Δx {:.3}, {:.3} of the invader in one- or two-particle fragments: not resolved at this Δx\n",
-            r.log_m, r.log_ca, r.regime, r.weber_particle, r.unresolved_fraction
+            "- log M {:+.1}, log Ca {:+.1} ({}): We_Δx {:.3}, Ca_Δx {}, {:.3} of the invader in one- or two-particle fragments: not resolved at this Δx\n",
+            r.log_m,
+            r.log_ca,
+            r.regime,
+            r.weber_particle,
+            capillary_cell(r.capillary_particle),
+            r.unresolved_fraction
         ));
     }
     match resolved
@@ -549,17 +558,30 @@ fn resolution_section(results: &[PointResult]) -> String {
         .max_by(|a, b| a.unresolved_fraction.total_cmp(&b.unresolved_fraction))
     {
         Some(w) => s.push_str(&format!(
-            "{}t We_Δx ≤ {BREAKUP_PARTICLE_WEBER} ({} points) the largest share in such fragments is {:.3} (log M {:+.1}, log Ca {:+.1}, We_Δx {:.3}).\n",
+            "{}t We_Δx ≤ {BREAKUP_PARTICLE_WEBER} and Ca_Δx ≤ {BREAKUP_PARTICLE_CAPILLARY} ({} points) the largest share in such fragments is {:.3} (log M {:+.1}, log Ca {:+.1}, We_Δx {:.3}, Ca_Δx {}).\n",
             if torn.is_empty() { "Every point is resolved: a" } else { "\nA" },
             resolved.len(),
             w.unresolved_fraction,
             w.log_m,
             w.log_ca,
-            w.weber_particle
+            w.weber_particle,
+            capillary_cell(w.capillary_particle)
         )),
-        None => s.push_str("\nNo point is at We_Δx ≤ 1.\n"),
+        None => s.push_str(&format!(
+            "\nNo point is at We_Δx ≤ {BREAKUP_PARTICLE_WEBER} and Ca_Δx ≤ {BREAKUP_PARTICLE_CAPILLARY}.\n"
+        )),
     }
     s
+}
+
+/// A particle capillary number for the report: "not measured" in summaries written before
+/// it was.
+fn capillary_cell(ca: f64) -> String {
+    if ca.is_finite() {
+        format!("{ca:.3}")
+    } else {
+        "not measured".to_string()
+    }
 }
 
 /// The points' fractal dimensions against the statistical models grown on the same pore
@@ -616,8 +638,9 @@ mod tests {
     use super::*;
     use crate::validate::baselines::{MODELS, Pattern};
 
-    /// The resolution section names the points above We_Δx = 1 with their fragments, gives
-    /// the largest share among the others, and says when nothing was measured.
+    /// The resolution section names the points above We_Δx = 1 or Ca_Δx = 1 with their
+    /// fragments, gives the largest share among the others, and says when nothing was
+    /// measured.
     #[test]
     fn the_resolution_section_names_the_points_torn_below_the_particle_spacing() {
         let point = |lm: f64, lc: f64, we: f64, u: f64| PointResult {
@@ -625,29 +648,48 @@ mod tests {
             log_ca: lc,
             regime: "stable".into(),
             weber_particle: we,
+            capillary_particle: 0.1,
             unresolved_fraction: u,
             ..Default::default()
+        };
+        // The full micromodel's M = 0.1, Ca = 1 control: viscous breakup at a low We_Δx.
+        let viscous = PointResult {
+            capillary_particle: 3.64,
+            regime: "viscous_fingering".into(),
+            ..point(-1.0, 0.0, 0.085, 0.046)
         };
         let torn = resolution_section(&[
             point(-0.5, 0.0, 12.5, 0.047),
             point(-0.5, -1.0, 0.125, 0.004),
             point(-0.5, -1.5, 0.0125, 0.003),
+            viscous,
         ]);
-        assert!(torn.contains("- log M -0.5, log Ca +0.0 (stable): We_Δx 12.500, 0.047 of the invader in one- or two-particle fragments: not resolved at this Δx\n"), "{torn}");
-        assert!(torn.contains("\nAt We_Δx ≤ 1 (2 points) the largest share in such fragments is 0.004 (log M -0.5, log Ca -1.0, We_Δx 0.125).\n"), "{torn}");
+        assert!(torn.contains("- log M -0.5, log Ca +0.0 (stable): We_Δx 12.500, Ca_Δx 0.100, 0.047 of the invader in one- or two-particle fragments: not resolved at this Δx\n"), "{torn}");
+        assert!(torn.contains("- log M -1.0, log Ca +0.0 (viscous_fingering): We_Δx 0.085, Ca_Δx 3.640, 0.046 of the invader in one- or two-particle fragments: not resolved at this Δx\n"), "{torn}");
+        assert!(torn.contains("\nAt We_Δx ≤ 1 and Ca_Δx ≤ 1 (2 points) the largest share in such fragments is 0.004 (log M -0.5, log Ca -1.0, We_Δx 0.125, Ca_Δx 0.100).\n"), "{torn}");
         let fine = resolution_section(&[point(1.0, -2.0, 0.01, 0.02), point(1.0, -1.0, 0.1, 0.03)]);
-        assert!(fine.contains("Every point is resolved: at We_Δx ≤ 1 (2 points) the largest share in such fragments is 0.030 (log M +1.0, log Ca -1.0, We_Δx 0.100).\n"), "{fine}");
+        assert!(fine.contains("Every point is resolved: at We_Δx ≤ 1 and Ca_Δx ≤ 1 (2 points) the largest share in such fragments is 0.030 (log M +1.0, log Ca -1.0, We_Δx 0.100, Ca_Δx 0.100).\n"), "{fine}");
+        // A summary written before the capillary number: judged by We_Δx alone.
+        let older = resolution_section(&[PointResult {
+            capillary_particle: f64::NAN,
+            ..point(1.0, -1.0, 0.1, 0.03)
+        }]);
+        assert!(
+            older.contains("(log M +1.0, log Ca -1.0, We_Δx 0.100, Ca_Δx not measured)"),
+            "{older}"
+        );
         let all_torn = resolution_section(&[point(0.0, 0.0, 2.0, 0.05)]);
         assert!(
-            all_torn.ends_with("\nNo point is at We_Δx ≤ 1.\n"),
+            all_torn.ends_with("\nNo point is at We_Δx ≤ 1 and Ca_Δx ≤ 1.\n"),
             "{all_torn}"
         );
         let old = resolution_section(&[point(0.0, -1.0, f64::NAN, f64::NAN)]);
         assert!(old.contains("(not measured: summaries written before the Weber numbers were)"));
     }
 
-    /// The diagram rings the points above We_Δx = 1, at their measured Ca, and says so in
-    /// its legend; a sweep without such points (or without Weber numbers) has no ring.
+    /// The diagram rings the points above We_Δx = 1 or Ca_Δx = 1, at their measured Ca, and
+    /// says so in its legend; a sweep without such points (or without the numbers) has no
+    /// ring.
     #[test]
     fn the_diagram_rings_the_points_not_resolved_at_the_particle_spacing() {
         let point = |lm: f64, lc: f64, measured: f64, we: f64| PointResult {
@@ -663,10 +705,17 @@ mod tests {
             point(-0.5, -1.0, f64::NAN, 0.125),
             point(0.0, -1.0, -1.01, f64::NAN),
             point(0.0, 0.0, f64::NAN, 6.25),
+            PointResult {
+                capillary_particle: 3.64,
+                ..point(-1.0, 0.0, -0.004, 0.085)
+            },
         ];
-        assert_eq!(unresolved_points(&results), vec![(-0.5, 0.003), (0.0, 0.0)]);
+        assert_eq!(
+            unresolved_points(&results),
+            vec![(-0.5, 0.003), (0.0, 0.0), (-1.0, -0.004)]
+        );
         let tier = Tier {
-            log_m: vec![-0.5, 0.0],
+            log_m: vec![-1.0, -0.5, 0.0],
             log_ca: vec![-1.0, 0.0],
             ..crate::validate::quick()
         };
@@ -680,10 +729,10 @@ mod tests {
         let ringed = svg("ringed.svg", &results);
         let rings = |svg: &str| svg.matches("r=\"13\" opacity=\"1\" fill=\"none\"").count();
         assert!(
-            ringed.contains("not resolved (We_Δx &gt; 1)"),
+            ringed.contains("not resolved (We_Δx &gt; 1 or Ca_Δx &gt; 1)"),
             "no legend entry"
         );
-        assert_eq!(rings(&ringed), 2, "one ring per torn point");
+        assert_eq!(rings(&ringed), 3, "one ring per torn point");
         let plain = svg("plain.svg", &results[1..3]);
         assert!(
             !plain.contains("not resolved"),

@@ -10,11 +10,15 @@
 //! The second is a resolution check. A run rasterises its pattern at one cell per particle
 //! spacing Δx, so a fragment of one or two cells is one or two particles: a droplet smaller
 //! than the interaction range of the pair forces, which no interface holds together. Breakup
-//! at that scale is set by the particle Weber number We_Δx = ρ v² Δx/σ (dynamic pressure
-//! over the capillary pressure of a particle-sized droplet); where a pattern carries more
-//! than a few per cent of its invader in such fragments, the pattern is no longer the
-//! resolved one (measured on the quick micromodel: 0.2–1.6 % at We_Δx ≤ 0.05, 4–7 % at
-//! 0.5, 11–15 % at 5; docs/validation.md).
+//! at that scale is set by two numbers: the particle Weber number We_Δx = ρ v² Δx/σ (the
+//! dynamic pressure over the capillary pressure σ/Δx of a particle-sized droplet), and the
+//! particle capillary number Ca_Δx = μ_max v Δx/(σ w) (the viscous stress μ v/w of the flow
+//! through a throat of width w over the same σ/Δx). Where a pattern carries more than a
+//! few per cent of its invader in such fragments, the pattern is no longer the resolved one.
+//! Measured on the micromodels (docs/validation.md): 0–1.0 % at We_Δx ≤ 0.125 and
+//! Ca_Δx ≤ 0.3; 1.2–6.5 % at We_Δx 1.25–12.5; at We_Δx ≤ 0.5 the share grows with Ca_Δx,
+//! 1.7 % at 0.9 and 2.0 % at 0.36 (on the longer full micromodel), 4.6 % at 3.6, where a
+//! six times smaller We_Δx (0.085 against 0.5) leaves it unchanged (4.6 against 4.7 %).
 
 use serde::{Deserialize, Serialize};
 
@@ -33,6 +37,16 @@ pub const UNRESOLVED_FRAGMENT_CELLS: usize = 2;
 /// fragments start to grow (the set-up of a drainage run warns above it, and the sweep's
 /// report marks such points as not resolved).
 pub const BREAKUP_PARTICLE_WEBER: f64 = 1.0;
+
+/// Particle capillary number μ_max v Δx/(σ w) above which the viscous stress of the flow
+/// through a throat of width w can tear droplets smaller than the particle spacing off the
+/// invader. A sheared drop breaks above a critical capillary number of order 1 (0.4–1 for
+/// viscosity ratios 0.1–1 in simple shear, lower in elongation: Grace 1982, Chem. Eng.
+/// Commun. 14, 225); the limit takes 1, the order of the critical value, where the measured
+/// fragments reach about 2 % of the invader at a low Weber number (docs/validation.md, the
+/// full micromodel's M = 0.1 row: at Ca_Δx 3.6 the fragments are 4.6 % at We_Δx 0.085 and
+/// 4.7 % at 0.5).
+pub const BREAKUP_PARTICLE_CAPILLARY: f64 = 1.0;
 
 /// Fragment statistics (see the module documentation).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]

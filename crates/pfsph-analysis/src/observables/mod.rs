@@ -15,7 +15,10 @@ pub use films::{FilmLayer, FilmStats, film_law_fill, films};
 pub(crate) use fingers::fingers_frame;
 pub use fingers::{FingerStats, finger_count};
 pub(crate) use fragments::fragments_frame;
-pub use fragments::{BREAKUP_PARTICLE_WEBER, FragmentStats, UNRESOLVED_FRAGMENT_CELLS, fragments};
+pub use fragments::{
+    BREAKUP_PARTICLE_CAPILLARY, BREAKUP_PARTICLE_WEBER, FragmentStats, UNRESOLVED_FRAGMENT_CELLS,
+    fragments,
+};
 pub use front::{FrontStats, front};
 pub(crate) use front::{front_frame, invaded_zone};
 pub use interface::{InterfaceStats, interface};
