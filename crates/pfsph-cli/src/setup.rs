@@ -679,19 +679,15 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
     {
         notes.push(crate::pinning::warning(pi, sigma, h));
     }
-    // Breakup below the resolution: the injection's particle Weber number (crate::drainage).
-    if s.inflow.is_some()
-        && let Some(w) = crate::drainage::breakup_warning(rho_min, inflow_pore_velocity, dx, sigma)
-    {
-        notes.push(w);
-    }
-    // ... and its particle capillary number on the narrowest throat.
-    if s.inflow.is_some()
-        && let Some(w) = throat_min.and_then(|w| {
-            crate::drainage::viscous_breakup_warning(mu_max, inflow_pore_velocity, dx, w, sigma)
-        })
-    {
-        notes.push(w);
+    // Breakup below the resolution (crate::drainage): the injection's particle Weber number,
+    // and its particle capillary number on the narrowest throat.
+    if s.inflow.is_some() {
+        let v = inflow_pore_velocity;
+        notes.extend(crate::drainage::breakup_warning(rho_min, v, dx, sigma));
+        notes.extend(
+            throat_min
+                .and_then(|w| crate::drainage::viscous_breakup_warning(mu_max, v, dx, w, sigma)),
+        );
     }
     // The energy guard, where nothing feeds energy in (crate::energy_budget).
     let energy_input = g.norm() > 0.0

@@ -27,10 +27,15 @@ pub fn baseline(
     ipt_noise: Option<f64>,
 ) -> Result<(BaselinePattern, AnalysisReport)> {
     let model: BaselineModel = model.parse()?;
-    if ipt_noise.is_some() && model != BaselineModel::Ipt {
-        bail!(
-            "--noise: applies to --model ipt only (the spread of its pore radii), not to --model {model}"
-        );
+    if let Some(eta) = ipt_noise {
+        if model != BaselineModel::Ipt {
+            bail!(
+                "--noise: applies to --model ipt only (the spread of its pore radii), not to --model {model}"
+            );
+        }
+        if !(eta.is_finite() && eta >= 0.0) {
+            bail!("--noise: must be a finite number ≥ 0 (0: no noise), got {eta}");
+        }
     }
     let Some(spec) = &loaded.scene.geometry.medium else {
         bail!(
@@ -54,9 +59,6 @@ pub fn baseline(
         ..BaselineOptions::default()
     };
     if let Some(eta) = ipt_noise {
-        if !(eta.is_finite() && eta >= 0.0) {
-            bail!("--noise: must be a finite number ≥ 0 (0: no noise), got {eta}");
-        }
         opts.ipt.noise = eta;
     }
     let pattern = run_baseline(model, &solid, seed, &opts)?;
