@@ -6,6 +6,8 @@
 //!   resolutions, h/Δx and kernels (Poiseuille, static drop σ, sessile drop θ);
 //! * `stress [--quick]`: the stability suite.
 //!
+//! `cargo xtask help [task]` (or `<task> --help`) prints the tasks and their options.
+//!
 //! Each task lives in its own module and drives the `pfsph` binary or the workspace crates.
 
 use anyhow::{Context, Result, bail};
@@ -18,18 +20,73 @@ mod converge_capillary;
 mod stress;
 mod validate;
 
+/// Each task with its options, as `cargo xtask help` and `cargo xtask <task> --help` print
+/// them (the options are those each task's parser accepts; its module doc says what they do).
+const TASKS: [(&str, &str); 4] = [
+    (
+        "validate",
+        "cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--reynolds R] [--fixed-fluids] [--dx X] [--shifting A] [--plan]\n  the drainage phase diagram over (log M, log Ca); --plan prints each point's estimated cost and runs nothing",
+    ),
+    (
+        "bench",
+        "cargo xtask bench [--quick] [--json <file>] [--out <dir>]\n  throughput of the step loop (particle-steps/s, memory per particle, ablations)",
+    ),
+    (
+        "converge",
+        "cargo xtask converge [--quick] [--out <dir>] [--only poiseuille,laplace,contact_angle] [--peer <csv>] [--replot]\n  error against run time over resolutions, h/Δx and kernels",
+    ),
+    (
+        "stress",
+        "cargo xtask stress [--quick] [--only TEXT] [--no-sweeps] [--out DIR] [--jobs N] [--write-doc]\n  the stability suite",
+    ),
+];
+
+/// The help text: every task, or the one named.
+fn usage(task: Option<&str>) -> String {
+    let lines: Vec<&str> = TASKS
+        .iter()
+        .filter(|(name, _)| task.is_none_or(|t| t == *name))
+        .map(|(_, text)| *text)
+        .collect();
+    lines.join("\n")
+}
+
+fn is_help(a: &str) -> bool {
+    matches!(a, "help" | "--help" | "-h")
+}
+
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let Some(task) = args.first() else {
-        bail!("usage: cargo xtask <validate | bench | converge | stress> [options]");
+        bail!(
+            "no task given; usage:\n{}\n(`cargo xtask help` prints this)",
+            usage(None)
+        );
     };
     let rest = &args[1..];
+    if is_help(task) {
+        // `cargo xtask help [task]`.
+        let named = rest.first().map(String::as_str);
+        if let Some(t) = named
+            && !TASKS.iter().any(|(name, _)| *name == t)
+        {
+            bail!("unknown task `{t}`: use validate, bench, converge or stress");
+        }
+        println!("{}", usage(named));
+        return Ok(());
+    }
+    if rest.iter().any(|a| a == "--help" || a == "-h") && TASKS.iter().any(|(n, _)| n == task) {
+        println!("{}", usage(Some(task)));
+        return Ok(());
+    }
     match task.as_str() {
         "validate" => validate::run(rest),
         "bench" => bench::run(rest),
         "converge" => converge::run(rest),
         "stress" => stress::run(rest),
-        other => bail!("unknown task `{other}`: use validate, bench, converge or stress"),
+        other => bail!(
+            "unknown task `{other}`: use validate, bench, converge or stress (`cargo xtask help` lists their options)"
+        ),
     }
 }
 
@@ -75,4 +132,27 @@ pub(crate) fn build_pfsph(root: &Path) -> Result<PathBuf> {
         bail!("{} was not built", bin.display());
     }
     Ok(bin)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_help_lists_every_task_or_the_one_named() {
+        let all = usage(None);
+        for (name, _) in TASKS {
+            assert!(all.contains(&format!("cargo xtask {name} [")), "{all}");
+        }
+        let one = usage(Some("validate"));
+        assert!(
+            one.starts_with("cargo xtask validate [--quick | --full]"),
+            "{one}"
+        );
+        assert!(
+            one.contains("--plan") && !one.contains("cargo xtask bench"),
+            "{one}"
+        );
+        assert!(is_help("--help") && is_help("-h") && is_help("help") && !is_help("--plan"));
+    }
 }
