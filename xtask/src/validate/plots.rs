@@ -360,6 +360,68 @@ pub fn patterns(path: &Path, results: &[PointResult], tier: &Tier) -> Result<()>
     Ok(())
 }
 
+/// The report's "Trends": each side of M = 1 point by point, then S_bt against Ca for each
+/// row of M that has points (a row `--only` left empty is not listed).
+fn trends_section(results: &[PointResult], tier: &Tier) -> String {
+    let mut s = String::new();
+    s.push_str("## Trends\n\n");
+    for (label, sel) in [
+        ("low-viscosity invader (log M < 0)", -1.0f64),
+        ("high-viscosity invader (log M > 0)", 1.0f64),
+    ] {
+        let mut pts: Vec<&PointResult> = results
+            .iter()
+            .filter(|r| r.log_m.signum() == sel.signum() && r.log_m != 0.0)
+            .collect();
+        pts.sort_by(|a, b| {
+            a.log_m
+                .total_cmp(&b.log_m)
+                .then(a.log_ca.total_cmp(&b.log_ca))
+        });
+        s.push_str(&format!("- {label}: "));
+        if pts.is_empty() {
+            s.push_str("no point of this sweep\n");
+            continue;
+        }
+        let line: Vec<String> = pts
+            .iter()
+            .map(|r| {
+                format!(
+                    "(log M {:+.1}, log Ca {:+.1}) {}, S_bt {:.2}",
+                    r.log_m, r.log_ca, r.regime, r.saturation_breakthrough
+                )
+            })
+            .collect();
+        s.push_str(&line.join("; "));
+        s.push('\n');
+    }
+    s.push_str("\nBreakthrough saturation against Ca at fixed M (micromodel experiments, Zhang et al. 2011: it rises with Ca for M ≥ 1 and falls into viscous fingering for M ≪ 1):\n\n");
+    for &m in &tier.log_m {
+        let mut pts: Vec<&PointResult> = results
+            .iter()
+            .filter(|r| (r.log_m - m).abs() < 1e-9)
+            .collect();
+        pts.sort_by(|a, b| a.log_ca.total_cmp(&b.log_ca));
+        if pts.is_empty() {
+            // A row of the tier that `--only` or `--log-m` left out.
+            continue;
+        }
+        let line: Vec<String> = pts
+            .iter()
+            .map(|r| format!("{:.3}", r.saturation_breakthrough))
+            .collect();
+        s.push_str(&format!(
+            "- log M {m:+.1}: S_bt = {} for log Ca = {}\n",
+            line.join(", "),
+            pts.iter()
+                .map(|r| format!("{:+.1}", r.log_ca))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
+    s
+}
+
 /// `report.md`: agreement with the references and what is not reproduced.
 pub fn report(
     results: &[PointResult],
@@ -449,53 +511,7 @@ pub fn report(
         results.len()
     ));
     // Trends of the paper.
-    s.push_str("## Trends\n\n");
-    for (label, sel) in [
-        ("low-viscosity invader (log M < 0)", -1.0f64),
-        ("high-viscosity invader (log M > 0)", 1.0f64),
-    ] {
-        let mut pts: Vec<&PointResult> = results
-            .iter()
-            .filter(|r| r.log_m.signum() == sel.signum() && r.log_m != 0.0)
-            .collect();
-        pts.sort_by(|a, b| {
-            a.log_m
-                .total_cmp(&b.log_m)
-                .then(a.log_ca.total_cmp(&b.log_ca))
-        });
-        s.push_str(&format!("- {label}: "));
-        let line: Vec<String> = pts
-            .iter()
-            .map(|r| {
-                format!(
-                    "(log M {:+.1}, log Ca {:+.1}) {}, S_bt {:.2}",
-                    r.log_m, r.log_ca, r.regime, r.saturation_breakthrough
-                )
-            })
-            .collect();
-        s.push_str(&line.join("; "));
-        s.push('\n');
-    }
-    s.push_str("\nBreakthrough saturation against Ca at fixed M (micromodel experiments, Zhang et al. 2011: it rises with Ca for M ≥ 1 and falls into viscous fingering for M ≪ 1):\n\n");
-    for &m in &tier.log_m {
-        let mut pts: Vec<&PointResult> = results
-            .iter()
-            .filter(|r| (r.log_m - m).abs() < 1e-9)
-            .collect();
-        pts.sort_by(|a, b| a.log_ca.total_cmp(&b.log_ca));
-        let line: Vec<String> = pts
-            .iter()
-            .map(|r| format!("{:.3}", r.saturation_breakthrough))
-            .collect();
-        s.push_str(&format!(
-            "- log M {m:+.1}: S_bt = {} for log Ca = {}\n",
-            line.join(", "),
-            pts.iter()
-                .map(|r| format!("{:+.1}", r.log_ca))
-                .collect::<Vec<_>>()
-                .join(", ")
-        ));
-    }
+    s.push_str(&trends_section(results, tier));
     // Why the low-viscosity invader's saturation falls with the rate here: the films.
     let mut vf: Vec<&PointResult> = results
         .iter()
@@ -776,5 +792,37 @@ mod tests {
         );
         assert!(!s.contains("| stable |"), "{s}");
         assert!(fractal_section(&results, &[]).contains("(no baseline patterns)"));
+    }
+
+    /// The trends list each side of M = 1, say when a side has no point, and skip the rows
+    /// of the tier that have none (the full tier's M = 1 row run alone).
+    #[test]
+    fn the_trends_say_when_a_side_of_m_has_no_point() {
+        let point = |lm: f64, lc: f64, sat: f64| PointResult {
+            log_m: lm,
+            log_ca: lc,
+            regime: "capillary_fingering".into(),
+            saturation_breakthrough: sat,
+            ..Default::default()
+        };
+        let tier = crate::validate::full();
+        let row = [point(0.0, -2.0, 0.649), point(0.0, -3.0, 0.484)];
+        let s = trends_section(&row, &tier);
+        assert!(
+            s.contains("- low-viscosity invader (log M < 0): no point of this sweep\n"),
+            "{s}"
+        );
+        assert!(
+            s.contains("- high-viscosity invader (log M > 0): no point of this sweep\n"),
+            "{s}"
+        );
+        assert!(
+            s.contains("- log M +0.0: S_bt = 0.484, 0.649 for log Ca = -3.0, -2.0\n"),
+            "{s}"
+        );
+        assert!(!s.contains("S_bt =  for"), "an empty row: {s}");
+        let both = trends_section(&[point(-1.0, -1.0, 0.428), point(1.0, -2.0, 0.704)], &tier);
+        assert!(both.contains("- low-viscosity invader (log M < 0): (log M -1.0, log Ca -1.0) capillary_fingering, S_bt 0.43\n"), "{both}");
+        assert!(both.contains("- high-viscosity invader (log M > 0): (log M +1.0, log Ca -2.0) capillary_fingering, S_bt 0.70\n"), "{both}");
     }
 }
