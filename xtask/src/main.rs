@@ -55,6 +55,17 @@ fn is_help(a: &str) -> bool {
     matches!(a, "help" | "--help" | "-h")
 }
 
+/// The tasks' names as an error lists them: "validate, bench, converge or stress".
+fn task_names() -> String {
+    let names: Vec<&str> = TASKS.iter().map(|(name, _)| *name).collect();
+    let (last, rest) = names.split_last().expect("TASKS is not empty");
+    format!("{} or {last}", rest.join(", "))
+}
+
+fn is_task(name: &str) -> bool {
+    TASKS.iter().any(|(n, _)| *n == name)
+}
+
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let Some(task) = args.first() else {
@@ -68,14 +79,14 @@ fn main() -> Result<()> {
         // `cargo xtask help [task]`.
         let named = rest.first().map(String::as_str);
         if let Some(t) = named
-            && !TASKS.iter().any(|(name, _)| *name == t)
+            && !is_task(t)
         {
-            bail!("unknown task `{t}`: use validate, bench, converge or stress");
+            bail!("unknown task `{t}`: use {}", task_names());
         }
         println!("{}", usage(named));
         return Ok(());
     }
-    if rest.iter().any(|a| a == "--help" || a == "-h") && TASKS.iter().any(|(n, _)| n == task) {
+    if rest.iter().any(|a| a != "help" && is_help(a)) && is_task(task) {
         println!("{}", usage(Some(task)));
         return Ok(());
     }
@@ -85,7 +96,8 @@ fn main() -> Result<()> {
         "converge" => converge::run(rest),
         "stress" => stress::run(rest),
         other => bail!(
-            "unknown task `{other}`: use validate, bench, converge or stress (`cargo xtask help` lists their options)"
+            "unknown task `{other}`: use {} (`cargo xtask help` lists their options)",
+            task_names()
         ),
     }
 }
@@ -154,5 +166,7 @@ mod tests {
             "{one}"
         );
         assert!(is_help("--help") && is_help("-h") && is_help("help") && !is_help("--plan"));
+        assert_eq!(task_names(), "validate, bench, converge or stress");
+        assert!(is_task("stress") && !is_task("stres"));
     }
 }
