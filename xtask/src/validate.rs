@@ -16,7 +16,7 @@
 //! `saturation_profiles.png`, `patterns.png`, `report.md` and `baselines.csv` (the
 //! statistical models grown on the same medium, which the report's fractal dimensions are
 //! compared with; `validate/baselines.rs`).
-//! `--plan` prints each point's estimated cost and runs nothing. `--seed N` replaces the
+//! `--plan` prints each point's bound on its cost and runs nothing (`validate/plan.rs`). `--seed N` replaces the
 //! seed of the template's micromodel disorder (`geometry.medium.seed`), for the diagram of
 //! another realisation of the same medium; its default output folder ends in `_seedN`.
 //! `--log-m` and `--log-ca` replace the tier's grid (comma-separated log10 values) on the
@@ -43,6 +43,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 mod baselines;
+mod plan;
 mod plots;
 
 /// A sweep tier.
@@ -317,18 +318,14 @@ fn attempt_scenes(
     tier: &Tier,
     log_m: f64,
     log_ca: f64,
-) -> Result<(Vec<Attempt>, f64)> {
+) -> Result<Vec<Attempt>> {
     let mut attempts = Vec::new();
-    let mut cost = 0.0;
     let log_ca_fluids = if tier.fixed_fluids {
         tier.log_ca.iter().copied().fold(log_ca, f64::max)
     } else {
         log_ca
     };
-    for (k, (f, a)) in attempt_plan(tier.retries, tier.shifting)
-        .into_iter()
-        .enumerate()
-    {
+    for (f, a) in attempt_plan(tier.retries, tier.shifting) {
         let mut t = template.clone();
         if a > 0.0 {
             let mut table = toml::Table::new();
@@ -337,7 +334,7 @@ fn attempt_scenes(
         } else {
             t.remove("shifting");
         }
-        let (scene, c) = point_scene(
+        let scene = point_scene(
             &t,
             log_m,
             log_ca,
@@ -345,16 +342,13 @@ fn attempt_scenes(
             tier.reynolds / (f * f),
             tier.ohnesorge_min * f,
         )?;
-        if k == 0 {
-            cost = c;
-        }
         attempts.push(Attempt {
             scene,
             viscosity: f,
             shifting: a,
         });
     }
-    Ok((attempts, cost))
+    Ok(attempts)
 }
 
 /// Entry point.
@@ -465,32 +459,65 @@ pub fn run(args: &[String]) -> Result<()> {
             {
                 continue;
             }
-            let (attempts, cost) = attempt_scenes(&template, &tier, lm, lc)?;
-            points.push((name, lm, lc, attempts, cost));
+            let attempts = attempt_scenes(&template, &tier, lm, lc)?;
+            points.push((name, lm, lc, attempts));
         }
     }
+    // Each point's bound on its cost, from its own set-up (`validate/plan.rs`), of its
+    // first attempt (the ladder's later ones run only if it fails).
+    let plans = {
+        use rayon::prelude::*;
+        points
+            .par_iter()
+            .map(|(name, _, _, attempts, ..)| {
+                plan::plan(
+                    &attempts[0].scene,
+                    &out.join("points").join(name).join("scene.toml"),
+                )
+            })
+            .collect::<Result<Vec<_>>>()?
+    };
+    let mut points: Vec<_> = points
+        .into_iter()
+        .zip(plans)
+        .map(|((name, lm, lc, attempts), p)| (name, lm, lc, attempts, p.particle_steps, p))
+        .collect();
     points.sort_by(|a, b| b.4.total_cmp(&a.4));
     let total_cost: f64 = points.iter().map(|p| p.4).sum();
     if args.iter().any(|a| a == "--plan") {
-        // The estimate only: Δt from the acoustic and viscous limits, steps to 1.2 domain
-        // crossings, at the throughput measured on the 2-core machine (1e6 particle-steps/s
-        // per core, docs/benchmarks.md).
-        println!("point,estimated_particle_steps,estimated_core_seconds");
-        for (name, _, _, _, cost) in &points {
-            println!("{name},{cost:.3e},{:.0}", cost / 1.0e6);
+        // The bound only, at the throughput measured on the 2-core machine (1e6
+        // particle-steps/s per core, docs/benchmarks.md).
+        println!(
+            "point,particles,dt_initial_s,simulated_time_bound_s,particle_steps_bound,core_seconds_bound,resolved"
+        );
+        for (name, .., p) in &points {
+            println!(
+                "{name},{},{:.4e},{:.4e},{:.3e},{:.0},{}",
+                p.particles,
+                p.dt,
+                p.time,
+                p.particle_steps,
+                p.particle_steps / 1.0e6,
+                if p.warnings.is_empty() { "yes" } else { "no" }
+            );
         }
         println!(
-            "total,{total_cost:.3e},{:.0} (about {:.1} h on {jobs} cores)",
+            "total,,,,{total_cost:.3e},{:.0} (at most about {:.1} h on {jobs} cores),",
             total_cost / 1.0e6,
             total_cost / 1.0e6 / 3600.0 / jobs as f64
         );
+        for (name, .., p) in &points {
+            for w in &p.warnings {
+                eprintln!("{name}: {w}");
+            }
+        }
         return Ok(());
     }
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     eprintln!("xtask validate: building pfsph (release)");
     let pfsph = crate::build_pfsph(&crate::root())?;
     eprintln!(
-        "xtask validate: {} tier, {} points, about {:.2e} particle-steps in all, {jobs} at a time, into {}",
+        "xtask validate: {} tier, {} points, at most about {:.2e} particle-steps in all, {jobs} at a time, into {}",
         tier.name,
         points.len(),
         total_cost,
@@ -511,7 +538,7 @@ pub fn run(args: &[String]) -> Result<()> {
                     .lock()
                     .map_err(|_| anyhow::anyhow!("queue poisoned"))?
                     .pop();
-                let Some((name, _, _, attempts, _)) = next else {
+                let Some((name, _, _, attempts, ..)) = next else {
                     return Ok(());
                 };
                 if let Err(e) = run_point(&pfsph, &out, &name, &attempts, threads_per_job) {
@@ -532,7 +559,7 @@ pub fn run(args: &[String]) -> Result<()> {
 
     // Collect.
     let mut results = Vec::new();
-    for (name, lm, lc, attempts, _) in &points {
+    for (name, lm, lc, attempts, ..) in &points {
         results.push(collect(&out, name, *lm, *lc, attempts)?);
     }
     results.sort_by(|a, b| {
@@ -594,7 +621,7 @@ fn get_f64(t: &toml::Table, path: &[&str]) -> Result<f64> {
         .with_context(|| format!("template key `{}` is not a number", path.join(".")))
 }
 
-/// The scene of one point and its estimated cost (particle-steps). The viscosities are
+/// The scene of one point (its cost: `validate/plan.rs`). The viscosities are
 /// those that give the Reynolds number `reynolds` at the capillary number 10^`log_ca_fluids`
 /// (the point's own, or the row's highest with fixed fluids), then the Ohnesorge floor.
 fn point_scene(
@@ -604,7 +631,7 @@ fn point_scene(
     log_ca_fluids: f64,
     reynolds: f64,
     ohnesorge_min: f64,
-) -> Result<(String, f64)> {
+) -> Result<String> {
     let mut t = template.clone();
     let dx = get_f64(&t, &["resolution", "dx"])?;
     let h = dx * get_f64(&t, &["resolution", "h_over_dx"]).unwrap_or(4.0);
@@ -646,7 +673,6 @@ fn point_scene(
         .context("template lacks [inflow]")?;
     inflow.insert("capillary_number".into(), toml::Value::Float(ca));
     // Time bound: three crossings of the domain at the mean pore velocity.
-    let rows = get_f64(&t, &["geometry", "medium", "rows"])?;
     let cols = get_f64(&t, &["geometry", "medium", "cols"])?;
     let scale = get_f64(&t, &["geometry", "medium", "scale"]).unwrap_or(1.0);
     let manifold = get_f64(&t, &["geometry", "medium", "manifold"]).unwrap_or(0.0);
@@ -667,15 +693,7 @@ fn point_scene(
         "name".into(),
         toml::Value::String(format!("drainage logM{log_m:+.1} logCa{log_ca:+.1}")),
     );
-    // Cost: steps to breakthrough ~ length/(v Δt), Δt = 0.1 h/c with c² = max(3σ/(ρhδ), ΔP/(ρδ)).
-    let dp = mu_n.max(mu_w) * v * (cols * spacing) * 12.0 / (throat * throat);
-    let c = (3.0 * sigma / (rho * h * 0.01))
-        .max(dp / (rho * 0.01))
-        .sqrt();
-    let dt = (0.1 * h / c).min(0.015 * h * h * rho / mu_n.max(mu_w));
-    let particles = (length / dx) * ((rows + 1.0) * spacing / dx);
-    let cost = particles * 1.2 * length / (v * dt);
-    Ok((toml::to_string(&t)?, cost))
+    Ok(toml::to_string(&t)?)
 }
 
 /// File in a point's folder holding the stepping wall time (s) of the invocations before the
@@ -1052,7 +1070,7 @@ mod tests {
             shifting_of(&toml::to_string(&t).unwrap()),
             Some(DEFAULT_SHIFTING)
         );
-        let (default, _) = attempt_scenes(&t, &quick(), 1.0, -1.0).unwrap();
+        let default = attempt_scenes(&t, &quick(), 1.0, -1.0).unwrap();
         let plan: Vec<_> = default
             .iter()
             .map(|a| (a.viscosity, shifting_of(&a.scene)))
@@ -1066,7 +1084,7 @@ mod tests {
             ]
         );
         for (log_ca, mu_w) in [(-1.0, 8.944_271_9e-4), (-2.5, 5.0e-4)] {
-            let (attempts, _) = attempt_scenes(&t, &tier, 1.0, log_ca).unwrap();
+            let attempts = attempt_scenes(&t, &tier, 1.0, log_ca).unwrap();
             assert_eq!(attempts.len(), 3);
             assert_eq!(shifting_of(&attempts[0].scene), None);
             assert_eq!(shifting_of(&attempts[1].scene), Some(RETRY_SHIFTING));
@@ -1139,9 +1157,9 @@ mod tests {
         }
         let t = template();
         let mut tier = quick();
-        let (base, _) = attempt_scenes(&t, &tier, 1.0, -1.0).unwrap();
+        let base = attempt_scenes(&t, &tier, 1.0, -1.0).unwrap();
         tier.reynolds /= 16.0;
-        let (low, _) = attempt_scenes(&t, &tier, 1.0, -1.0).unwrap();
+        let low = attempt_scenes(&t, &tier, 1.0, -1.0).unwrap();
         let (a, b) = (viscosity_of(&base[0].scene), viscosity_of(&low[0].scene));
         assert!((a.0 - 8.944_271_9e-4).abs() < 1e-10, "{a:?}");
         assert!((b.0 - 4.0 * a.0).abs() < 1e-12 * b.0, "{b:?} against {a:?}");
@@ -1157,10 +1175,10 @@ mod tests {
         let t = template();
         let mut tier = quick();
         tier.log_ca = vec![-1.5, -0.5, 0.0];
-        let per_point = |lc| attempt_scenes(&t, &tier, -1.0, lc).unwrap().0;
+        let per_point = |lc| attempt_scenes(&t, &tier, -1.0, lc).unwrap();
         let (own_low, own_high) = (per_point(-1.5), per_point(0.0));
         tier.fixed_fluids = true;
-        let fixed = |lc| attempt_scenes(&t, &tier, -1.0, lc).unwrap().0;
+        let fixed = |lc| attempt_scenes(&t, &tier, -1.0, lc).unwrap();
         let (low, mid, high) = (fixed(-1.5), fixed(-0.5), fixed(0.0));
         assert_eq!(high[0].scene, own_high[0].scene);
         let mu = |a: &[Attempt]| viscosity_of(&a[0].scene);
