@@ -464,26 +464,37 @@ pub fn run(args: &[String]) -> Result<()> {
         }
     }
     // Each point's bound on its cost, from its own set-up (`validate/plan.rs`), of its
-    // first attempt (the ladder's later ones run only if it fails).
-    let plans = {
+    // first attempt (the ladder's later ones run only if it fails). A point whose set-up
+    // fails keeps its place, first in the queue (its run reports the error as a failed
+    // point, as before there was a plan), and adds nothing to the total.
+    let plans: Vec<Result<plan::Plan, String>> = {
         use rayon::prelude::*;
         points
             .par_iter()
-            .map(|(name, _, _, attempts, ..)| {
+            .map(|(name, _, _, attempts)| {
                 plan::plan(
                     &attempts[0].scene,
                     &out.join("points").join(name).join("scene.toml"),
                 )
+                .map_err(|e| format!("{e:#}"))
             })
-            .collect::<Result<Vec<_>>>()?
+            .collect()
     };
     let mut points: Vec<_> = points
         .into_iter()
         .zip(plans)
-        .map(|((name, lm, lc, attempts), p)| (name, lm, lc, attempts, p.particle_steps, p))
+        .map(|((name, lm, lc, attempts), p)| {
+            let cost = p.as_ref().map_or(f64::INFINITY, |p| p.particle_steps);
+            (name, lm, lc, attempts, cost, p)
+        })
         .collect();
+    for (name, .., p) in &points {
+        if let Err(e) = p {
+            eprintln!("xtask validate: {name}: no bound on its cost: {e}");
+        }
+    }
     points.sort_by(|a, b| b.4.total_cmp(&a.4));
-    let total_cost: f64 = points.iter().map(|p| p.4).sum();
+    let total_cost: f64 = points.iter().map(|p| p.4).filter(|c| c.is_finite()).sum();
     if args.iter().any(|a| a == "--plan") {
         // The bound only, at the throughput measured on the 2-core machine (1e6
         // particle-steps/s per core, docs/benchmarks.md).
@@ -491,6 +502,10 @@ pub fn run(args: &[String]) -> Result<()> {
             "point,particles,dt_initial_s,simulated_time_bound_s,particle_steps_bound,core_seconds_bound,resolved"
         );
         for (name, .., p) in &points {
+            let Ok(p) = p else {
+                println!("{name},,,,,,error");
+                continue;
+            };
             println!(
                 "{name},{},{:.4e},{:.4e},{:.3e},{:.0},{}",
                 p.particles,
@@ -507,7 +522,7 @@ pub fn run(args: &[String]) -> Result<()> {
             total_cost / 1.0e6 / 3600.0 / jobs as f64
         );
         for (name, .., p) in &points {
-            for w in &p.warnings {
+            for w in p.iter().flat_map(|p| &p.warnings) {
                 eprintln!("{name}: {w}");
             }
         }

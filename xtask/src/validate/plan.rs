@@ -16,14 +16,22 @@
 //! S_bt = 1; A the inlet's cross-section, φ the medium's porosity), and it enters at the
 //! prescribed rate Q, so t_bt ≤ V_max/Q and
 //!
-//! steps ≤ min((1 + margin) V_max/Q, max_pore_volumes V_p/Q, time.end) / Δt₀,
+//! steps ≤ [`SAFETY`] · min((1 + margin) V_max/Q, max_pore_volumes V_p/Q, time.end) / Δt₀,
 //!
-//! V_p = φ (x₁ − x₀) A. It is an upper bound as long as the mean step is not below Δt₀ (over
-//! the 14 full-tier points run it was 1–3 % below, docs/validation.md); a fingering front,
-//! which breaks through at S_bt ≈ 0.4–0.65, costs about half of it.
+//! V_p = φ (x₁ − x₀) A. The factor [`SAFETY`] = 1.1 covers what the run measures differently
+//! from these nominal values, measured over the 26 completed points of both tiers
+//! (docs/validation.md, "What `--plan` bounds"): the mean step 0.4–4.4 % below Δt₀, the
+//! invaded volume counted in particles 0.98–1.01 of Q t, the pore space counted in particles
+//! 0.5–0.7 % above φ (x₁ − x₀) A. A fingering front, which breaks through at S_bt ≈ 0.4–0.65,
+//! costs about half of the bound. A scene without a porous region (nothing the sweep makes)
+//! is bounded by `time.end`: its breakthrough plane is the outlet, where fluid turns into
+//! buffer.
 use anyhow::{Context, Result};
 use pfsph_io::scene::Dimension;
 use std::path::Path;
+
+/// The factor on the nominal bound that covers the measured departures from it (module doc).
+pub const SAFETY: f64 = 1.1;
 
 /// The planned cost of one point.
 #[derive(Debug, Clone, PartialEq)]
@@ -66,21 +74,23 @@ fn plan_d<const D: usize>(loaded: &pfsph_io::scene::LoadedScene) -> Result<Plan>
     let area: f64 = (1..D)
         .map(|a| flow.inlet.max[a] - flow.inlet.min[a])
         .product();
-    let (x0, x1) = flow
-        .porous
-        .map_or((flow.inlet.position, flow.outlet.position), |p| p.0);
-    let pore_volume = flow.porosity * (x1 - x0) * area;
-    let v_max = (x0 - flow.inlet.position).max(0.0) * area + pore_volume;
-    let time = ((1.0 + drainage.margin) * v_max / flow.rate)
-        .min(drainage.max_pore_volumes * pore_volume / flow.rate)
-        .min(end);
+    let time = match flow.porous {
+        Some(((x0, x1), _)) => {
+            let pore_volume = flow.porosity * (x1 - x0) * area;
+            let v_max = (x0 - flow.inlet.position).max(0.0) * area + pore_volume;
+            ((1.0 + drainage.margin) * v_max / flow.rate)
+                .min(drainage.max_pore_volumes * pore_volume / flow.rate)
+                .min(end)
+        }
+        None => end,
+    };
     let particles = s.info.particles.total();
     let dt = s.info.dt_initial;
     Ok(Plan {
         particles,
         dt,
         time,
-        particle_steps: particles as f64 * (time / dt).ceil(),
+        particle_steps: SAFETY * particles as f64 * (time / dt).ceil(),
         warnings: s
             .info
             .notes
@@ -107,6 +117,14 @@ mod tests {
         let flow = s.flow.unwrap();
         let ((x0, x1), _) = flow.porous.unwrap();
         let w = flow.inlet.max[1] - flow.inlet.min[1];
+        // The inlet manifold is the template's `geometry.medium.manifold` (40 µm).
+        let t: toml::Table = toml::from_str(&text).unwrap();
+        let manifold = t["geometry"]["medium"]["manifold"].as_float().unwrap();
+        assert!(
+            ((x0 - flow.inlet.position) - manifold).abs() < 1e-12,
+            "{x0} {} {manifold}",
+            flow.inlet.position
+        );
         // By hand: Q = φ v w, the manifold at porosity 1, then the pores.
         let q = flow.porosity * flow.pore_velocity * w;
         assert!((flow.rate - q).abs() <= 1e-12 * q, "{} {q}", flow.rate);
@@ -126,7 +144,7 @@ mod tests {
         assert_eq!(p.dt, s.info.dt_initial);
         assert_eq!(
             p.particle_steps,
-            p.particles as f64 * (expect / p.dt).ceil()
+            SAFETY * p.particles as f64 * (expect / p.dt).ceil()
         );
         assert!(p.warnings.is_empty(), "{:?}", p.warnings);
     }
@@ -142,7 +160,14 @@ mod tests {
             .unwrap()
             .insert("max_pore_volumes".into(), toml::Value::Float(0.5));
         let pv = plan(&toml::to_string(&t).unwrap(), Path::new("b.toml")).unwrap();
-        assert!(pv.time < 0.5 * base.time, "{} {}", pv.time, base.time);
+        // Half a pore volume of the porous region (the manifold not counted) at the rate Q.
+        let loaded = pfsph_io::scene::parse(&text, Path::new("x.toml")).unwrap();
+        let flow = pfsph_cli::setup::setup::<2>(&loaded).unwrap().flow.unwrap();
+        let ((x0, x1), _) = flow.porous.unwrap();
+        let w = flow.inlet.max[1] - flow.inlet.min[1];
+        let half = 0.5 * flow.porosity * (x1 - x0) * w / flow.rate;
+        assert!((pv.time - half).abs() <= 1e-12 * half, "{} {half}", pv.time);
+        assert!(pv.time < base.time);
         t["time"]
             .as_table_mut()
             .unwrap()
