@@ -480,21 +480,21 @@ pub fn run(args: &[String]) -> Result<()> {
             })
             .collect()
     };
+    let cost = |p: &(_, _, _, _, Result<plan::Plan, String>)| {
+        p.4.as_ref().map_or(f64::INFINITY, |p| p.particle_steps)
+    };
     let mut points: Vec<_> = points
         .into_iter()
         .zip(plans)
-        .map(|((name, lm, lc, attempts), p)| {
-            let cost = p.as_ref().map_or(f64::INFINITY, |p| p.particle_steps);
-            (name, lm, lc, attempts, cost, p)
-        })
+        .map(|((name, lm, lc, attempts), p)| (name, lm, lc, attempts, p))
         .collect();
     for (name, .., p) in &points {
         if let Err(e) = p {
             eprintln!("xtask validate: {name}: no bound on its cost: {e}");
         }
     }
-    points.sort_by(|a, b| b.4.total_cmp(&a.4));
-    let total_cost: f64 = points.iter().map(|p| p.4).filter(|c| c.is_finite()).sum();
+    points.sort_by(|a, b| cost(b).total_cmp(&cost(a)));
+    let total_cost: f64 = points.iter().map(cost).filter(|c| c.is_finite()).sum();
     if args.iter().any(|a| a == "--plan") {
         // The bound only, at the throughput measured on the 2-core machine (1e6
         // particle-steps/s per core, docs/benchmarks.md).
@@ -538,7 +538,7 @@ pub fn run(args: &[String]) -> Result<()> {
         total_cost,
         out.display()
     );
-    let queue = Arc::new(Mutex::new(pop_order(&points, |p| p.4)));
+    let queue = Arc::new(Mutex::new(pop_order(&points, cost)));
     let threads_per_job =
         (std::thread::available_parallelism().map_or(2, |n| n.get()) / jobs).max(1);
     let started = Instant::now();

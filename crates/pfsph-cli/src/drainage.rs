@@ -180,9 +180,7 @@ impl<const D: usize> DrainageMonitor<D> {
         end: f64,
     ) -> Result<Self> {
         let cfg = solver.config();
-        let porous = flow
-            .porous
-            .map_or((flow.inlet.position, flow.outlet.position), |p| p.0);
+        let porous = flow.porous_range();
         let y_range = (flow.inlet.min[1], flow.inlet.max[1]);
         let phases = cfg.phases.phases();
         let mu_n = phases[flow.injected_phase as usize].viscosity();
@@ -191,10 +189,7 @@ impl<const D: usize> DrainageMonitor<D> {
             .iter()
             .filter_map(|p| p.eos().map(|e| e.rest_density()))
             .fold(f64::INFINITY, f64::min);
-        let area: f64 = (1..D)
-            .map(|a| flow.inlet.max[a] - flow.inlet.min[a])
-            .product();
-        let pore_volume = flow.porosity * (porous.1 - porous.0) * area;
+        let pore_volume = flow.pore_volume();
         let particle_volume = 1.0 / solver.rest_number_density();
         let every = spec.analysis_every.unwrap_or(end / 40.0);
         let path = out.join("drainage.csv");
@@ -403,9 +398,7 @@ impl<const D: usize> DrainageMonitor<D> {
             Some(tb) => (tb, self.volume_at_breakthrough),
             None => (solver.time(), self.invaded_volume(solver)),
         };
-        let area: f64 = (1..D)
-            .map(|a| self.flow.inlet.max[a] - self.flow.inlet.min[a])
-            .product();
+        let area = self.flow.cross_section();
         let v = if t_ref > 0.0 {
             vol / (t_ref * self.flow.porosity * area)
         } else {

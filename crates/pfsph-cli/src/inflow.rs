@@ -33,6 +33,27 @@ pub struct FlowInfo<const D: usize> {
     pub porous: Option<((f64, f64), f64)>,
 }
 
+impl<const D: usize> FlowInfo<D> {
+    /// The inlet's cross-section A (m in 2D, m² in 3D).
+    pub fn cross_section(&self) -> f64 {
+        (1..D)
+            .map(|a| self.inlet.max[a] - self.inlet.min[a])
+            .product()
+    }
+
+    /// The porous region along x `(x₀, x₁)` (m), or inlet to outlet without a medium.
+    pub fn porous_range(&self) -> (f64, f64) {
+        self.porous
+            .map_or((self.inlet.position, self.outlet.position), |p| p.0)
+    }
+
+    /// The pore volume of the porous region, φ (x₁ − x₀) A.
+    pub fn pore_volume(&self) -> f64 {
+        let (x0, x1) = self.porous_range();
+        self.porosity * (x1 - x0) * self.cross_section()
+    }
+}
+
 fn invalid(file: &Path, key: &str, message: String) -> SetupError {
     SetupError::Scene(SceneError::Invalid {
         file: file.to_path_buf(),

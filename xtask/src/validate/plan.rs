@@ -71,13 +71,10 @@ fn plan_d<const D: usize>(loaded: &pfsph_io::scene::LoadedScene) -> Result<Plan>
         .as_ref()
         .context("the point scene has no [drainage]: nothing stops it at breakthrough")?;
     let end = loaded.scene.time.end;
-    let area: f64 = (1..D)
-        .map(|a| flow.inlet.max[a] - flow.inlet.min[a])
-        .product();
     let time = match flow.porous {
-        Some(((x0, x1), _)) => {
-            let pore_volume = flow.porosity * (x1 - x0) * area;
-            let v_max = (x0 - flow.inlet.position).max(0.0) * area + pore_volume;
+        Some(((x0, _), _)) => {
+            let pore_volume = flow.pore_volume();
+            let v_max = (x0 - flow.inlet.position).max(0.0) * flow.cross_section() + pore_volume;
             ((1.0 + drainage.margin) * v_max / flow.rate)
                 .min(drainage.max_pore_volumes * pore_volume / flow.rate)
                 .min(end)
@@ -105,12 +102,28 @@ fn plan_d<const D: usize>(loaded: &pfsph_io::scene::LoadedScene) -> Result<Plan>
 mod tests {
     use super::*;
 
+    /// The quick tier's template, as text and as a table.
+    fn template() -> (String, toml::Table) {
+        let text = std::fs::read_to_string(crate::root().join("configs/drainage.toml")).unwrap();
+        let table = toml::from_str(&text).unwrap();
+        (text, table)
+    }
+
+    /// `t` with `[section] key = value`, as scene text.
+    fn with(t: &mut toml::Table, section: &str, key: &str, value: f64) -> String {
+        t[section]
+            .as_table_mut()
+            .unwrap()
+            .insert(key.into(), toml::Value::Float(value));
+        toml::to_string(t).unwrap()
+    }
+
     /// The quick tier's micromodel: the bound is the time to fill its inlet manifold and its
     /// pore space at the prescribed rate, by hand from the set-up's flow, times 1 + margin;
     /// the particle-steps are N times that over Δt₀.
     #[test]
     fn the_bound_is_the_time_to_fill_the_pore_space_at_the_injection_rate() {
-        let text = std::fs::read_to_string(crate::root().join("configs/drainage.toml")).unwrap();
+        let (text, t) = template();
         let p = plan(&text, Path::new("configs/drainage.toml")).unwrap();
         let loaded = pfsph_io::scene::parse(&text, Path::new("x.toml")).unwrap();
         let s = pfsph_cli::setup::setup::<2>(&loaded).unwrap();
@@ -118,7 +131,6 @@ mod tests {
         let ((x0, x1), _) = flow.porous.unwrap();
         let w = flow.inlet.max[1] - flow.inlet.min[1];
         // The inlet manifold is the template's `geometry.medium.manifold` (40 µm).
-        let t: toml::Table = toml::from_str(&text).unwrap();
         let manifold = t["geometry"]["medium"]["manifold"].as_float().unwrap();
         assert!(
             ((x0 - flow.inlet.position) - manifold).abs() < 1e-12,
@@ -152,14 +164,13 @@ mod tests {
     /// `max_pore_volumes` and `time.end` cap it when they come first.
     #[test]
     fn the_stop_rules_cap_the_bound() {
-        let text = std::fs::read_to_string(crate::root().join("configs/drainage.toml")).unwrap();
+        let (text, mut t) = template();
         let base = plan(&text, Path::new("a.toml")).unwrap();
-        let mut t: toml::Table = toml::from_str(&text).unwrap();
-        t["drainage"]
-            .as_table_mut()
-            .unwrap()
-            .insert("max_pore_volumes".into(), toml::Value::Float(0.5));
-        let pv = plan(&toml::to_string(&t).unwrap(), Path::new("b.toml")).unwrap();
+        let pv = plan(
+            &with(&mut t, "drainage", "max_pore_volumes", 0.5),
+            Path::new("b.toml"),
+        )
+        .unwrap();
         // Half a pore volume of the porous region (the manifold not counted) at the rate Q.
         let loaded = pfsph_io::scene::parse(&text, Path::new("x.toml")).unwrap();
         let flow = pfsph_cli::setup::setup::<2>(&loaded).unwrap().flow.unwrap();
@@ -168,24 +179,23 @@ mod tests {
         let half = 0.5 * flow.porosity * (x1 - x0) * w / flow.rate;
         assert!((pv.time - half).abs() <= 1e-12 * half, "{} {half}", pv.time);
         assert!(pv.time < base.time);
-        t["time"]
-            .as_table_mut()
-            .unwrap()
-            .insert("end".into(), toml::Value::Float(0.1 * pv.time));
-        let end = plan(&toml::to_string(&t).unwrap(), Path::new("c.toml")).unwrap();
+        let end = plan(
+            &with(&mut t, "time", "end", 0.1 * pv.time),
+            Path::new("c.toml"),
+        )
+        .unwrap();
         assert_eq!(end.time, 0.1 * pv.time);
     }
 
     /// A point beyond the resolution carries the set-up's warning into the plan.
     #[test]
     fn an_unresolved_point_carries_its_warning() {
-        let text = std::fs::read_to_string(crate::root().join("configs/drainage.toml")).unwrap();
-        let mut t: toml::Table = toml::from_str(&text).unwrap();
-        t["inflow"]
-            .as_table_mut()
-            .unwrap()
-            .insert("capillary_number".into(), toml::Value::Float(30.0));
-        let p = plan(&toml::to_string(&t).unwrap(), Path::new("d.toml")).unwrap();
+        let (_, mut t) = template();
+        let p = plan(
+            &with(&mut t, "inflow", "capillary_number", 30.0),
+            Path::new("d.toml"),
+        )
+        .unwrap();
         assert!(
             p.warnings
                 .iter()
@@ -198,8 +208,7 @@ mod tests {
     /// A scene without an inlet has no breakthrough to bound: the error says so.
     #[test]
     fn a_scene_without_an_inlet_is_refused_by_name() {
-        let text = std::fs::read_to_string(crate::root().join("configs/drainage.toml")).unwrap();
-        let mut t: toml::Table = toml::from_str(&text).unwrap();
+        let (_, mut t) = template();
         t.remove("inflow");
         t.remove("drainage");
         let e = plan(&toml::to_string(&t).unwrap(), Path::new("e.toml")).unwrap_err();
