@@ -1,4 +1,4 @@
-//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--reynolds R] [--fixed-fluids] [--dx X] [--shifting A] [--plan]`:
+//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--reynolds R] [--fixed-fluids] [--dx X] [--shifting A] [--plan] [--merge a.csv,b.csv,…]`:
 //! the drainage phase diagram.
 //!
 //! Every point of a (log M, log Ca) grid is a drainage run of `configs/drainage.toml` (quick
@@ -33,7 +33,9 @@
 //! records made before it was the default). A point the density guard stops is rerun
 //! ([`Tier::retries`]) with both viscosities doubled; one that ran without shifting is
 //! first rerun at the same viscosities with shifting ([`RETRY_SHIFTING`]). The report
-//! marks it.
+//! marks it. `--merge a.csv,b.csv,…` runs no point: it draws the diagram, tables and report
+//! of the points in several sweeps' `phase_diagram.csv` together (a full tier run in pieces;
+//! `validate/merge.rs`).
 
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
@@ -43,6 +45,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 mod baselines;
+mod merge;
 mod plan;
 mod plots;
 
@@ -406,11 +409,12 @@ pub fn run(args: &[String]) -> Result<()> {
                 "--fixed-fluids",
                 "--dx",
                 "--shifting",
+                "--merge",
             ]
             .contains(&a.as_str())
         {
             bail!(
-                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --plan"
+                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --plan, --merge a.csv,b.csv,…"
             );
         }
     }
@@ -444,6 +448,10 @@ pub fn run(args: &[String]) -> Result<()> {
                 )
             })?
             .insert(key.into(), toml::Value::Integer(value));
+    }
+
+    if let Some(tables) = arg_value(args, "--merge") {
+        return merge_tables(args, tables, &tier, &template, out, only.as_deref());
     }
 
     // The points, listed most expensive first; the workers take them in that order
@@ -607,13 +615,76 @@ pub fn run(args: &[String]) -> Result<()> {
         &results,
         &tier,
         shift,
-        sweep_seconds,
+        Some(sweep_seconds),
         tier.template,
         &ensembles,
     );
     std::fs::write(out.join("report.md"), report)?;
     eprintln!(
         "xtask validate: done in {sweep_seconds:.0} s; see {}",
+        out.join("report.md").display()
+    );
+    Ok(())
+}
+
+/// `--merge a.csv,b.csv,…`: the diagram, tables and report of the points of several sweeps'
+/// `phase_diagram.csv` (`validate/merge.rs`), nothing run but the statistical models on the
+/// tier's medium (a few seconds) that the report's fractal dimensions are compared with.
+fn merge_tables(
+    args: &[String],
+    tables: &str,
+    tier: &Tier,
+    template: &toml::Table,
+    out: PathBuf,
+    only: Option<&str>,
+) -> Result<()> {
+    if args.iter().any(|a| a == "--plan") {
+        bail!(
+            "--merge draws the diagram of points already run and --plan bounds points to run: give one of them"
+        );
+    }
+    let tables: Vec<PathBuf> = tables
+        .split(',')
+        .filter(|t| !t.trim().is_empty())
+        .map(|t| PathBuf::from(t.trim()))
+        .collect();
+    let mut merged = merge::merge(&tables)?;
+    // `--only a,b`: the points whose name contains any of the comma-separated parts.
+    if let Some(o) = only {
+        merged.retain(|(p, _)| o.split(',').any(|part| p.name.contains(part)));
+    }
+    let Some((first, _)) = merged.first() else {
+        bail!("--merge: no point left to draw (the tables are empty or --only matched none)");
+    };
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    // The statistical models on the tier's medium, grown from the scene of the first point
+    // (every point shares the medium).
+    let scene = attempt_scenes(template, tier, first.log_m, first.log_ca)?
+        .swap_remove(0)
+        .scene;
+    let scene_path = out.join("baselines_scene.toml");
+    std::fs::write(&scene_path, scene)
+        .with_context(|| format!("writing {}", scene_path.display()))?;
+    eprintln!("xtask validate --merge: building pfsph (release)");
+    let pfsph = crate::build_pfsph(&crate::root())?;
+    let ensembles = baselines::run(&pfsph, &scene_path, BASELINE_SEEDS)?;
+    std::fs::write(out.join("baselines.csv"), baselines::csv(&ensembles))?;
+    let results: Vec<PointResult> = merged.iter().map(|(p, _)| p.clone()).collect();
+    std::fs::write(
+        out.join("phase_diagram.json"),
+        serde_json::to_string_pretty(&results)?,
+    )?;
+    write_csv(&out.join("phase_diagram.csv"), &results)?;
+    let shift = plots::reference_shift(template)?;
+    plots::phase_diagram(&out.join("phase_diagram.png"), &results, tier, shift)?;
+    plots::phase_diagram_svg(&out.join("phase_diagram.svg"), &results, tier, shift)?;
+    let mut report = plots::report(&results, tier, shift, None, tier.template, &ensembles);
+    report.push_str(&merge::sources_section(&merged));
+    std::fs::write(out.join("report.md"), report)?;
+    eprintln!(
+        "xtask validate --merge: {} points from {} tables; see {}",
+        results.len(),
+        tables.len(),
         out.join("report.md").display()
     );
     Ok(())
@@ -1210,7 +1281,7 @@ mod tests {
             .to_string();
         assert_eq!(
             e,
-            "unknown option `--fixed-fluid`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --plan"
+            "unknown option `--fixed-fluid`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --plan, --merge a.csv,b.csv,…"
         );
     }
 

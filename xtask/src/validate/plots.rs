@@ -427,7 +427,7 @@ pub fn report(
     results: &[PointResult],
     tier: &Tier,
     shift: f64,
-    seconds: f64,
+    seconds: Option<f64>,
     template: &str,
     ensembles: &[Ensemble],
 ) -> String {
@@ -437,7 +437,7 @@ pub fn report(
         tier.name
     ));
     s.push_str(&format!(
-        "Template `{template}`; {} points; {}, raised where needed so that both fluids have an Ohnesorge number μ/√(ρσh) ≥ {} (the Re column gives what each point ran at); {}a point the density guard stopped is rerun, up to {} time(s): {} (Ca and M kept; the μ × column gives the viscosity factor and the shifting coefficient A of the run reported); sweep wall time {seconds:.0} s in this invocation (a point already done is skipped, not rerun), {:.0} s of run time summed over the points reported (failed attempts not counted).\n\n",
+        "Template `{template}`; {} points; {}, raised where needed so that both fluids have an Ohnesorge number μ/√(ρσh) ≥ {} (the Re column gives what each point ran at); {}a point the density guard stopped is rerun, up to {} time(s): {} (Ca and M kept; the μ × column gives the viscosity factor and the shifting coefficient A of the run reported); {}, {:.0} s of run time summed over the points reported (failed attempts not counted).\n\n",
         results.len(),
         if tier.fixed_fluids {
             format!(
@@ -468,6 +468,12 @@ pub fn report(
                 "first at the same viscosities with particle shifting during the run (A = {}), then with both viscosities doubled",
                 super::RETRY_SHIFTING
             )
+        },
+        match seconds {
+            Some(t) => format!(
+                "sweep wall time {t:.0} s in this invocation (a point already done is skipped, not rerun)"
+            ),
+            None => "merged from the sweeps' tables listed under Sources, nothing rerun (the settings above are the tier's as it runs now; each point's own Re, viscosity factor and shifting coefficient are in its row)".to_string(),
         },
         results
             .iter()
