@@ -378,13 +378,32 @@ pub fn run(args: &[String]) -> Result<()> {
         tier.shifting = parse_shifting(a)?;
     }
     let seed = whole_number(args, "--seed", 0, "a non-negative integer")?;
+    // `--merge a.csv,b.csv,…`: the tables of sweeps already run, on the tier named.
+    let merging = match args.iter().any(|a| a == "--merge") {
+        false => None,
+        true => {
+            let Some(tables) = arg_value(args, "--merge").filter(|v| !v.starts_with("--")) else {
+                bail!(
+                    "--merge needs a comma-separated list of phase_diagram.csv tables: --merge a.csv,b.csv,…"
+                );
+            };
+            if !args.iter().any(|a| a == "--quick" || a == "--full") {
+                bail!(
+                    "--merge needs --quick or --full: the tier whose micromodel, reference schematic and statistical models the tables' points were run on"
+                );
+            }
+            Some(tables)
+        }
+    };
     let out = arg_value(args, "--out")
         .map(PathBuf::from)
         .unwrap_or_else(|| {
             let suffix = seed.map_or(String::new(), |s| format!("_seed{s}"));
+            // A merge does not write over the sweep's own folder.
+            let merged = if merging.is_some() { "_merged" } else { "" };
             crate::root()
                 .join("runs")
-                .join(format!("validate_{}{suffix}", tier.name))
+                .join(format!("validate_{}{suffix}{merged}", tier.name))
         });
     let jobs: usize = arg_value(args, "--jobs")
         .map(|s| s.parse())
@@ -450,7 +469,7 @@ pub fn run(args: &[String]) -> Result<()> {
             .insert(key.into(), toml::Value::Integer(value));
     }
 
-    if let Some(tables) = arg_value(args, "--merge") {
+    if let Some(tables) = merging {
         return merge_tables(args, tables, &tier, &template, out, only.as_deref());
     }
 
@@ -459,12 +478,8 @@ pub fn run(args: &[String]) -> Result<()> {
     let mut points = Vec::new();
     for &lm in &tier.log_m {
         for &lc in &tier.log_ca {
-            let name = format!("logM{lm:+.1}_logCa{lc:+.1}");
-            // `--only a,b`: the points whose name contains any of the comma-separated parts.
-            if only
-                .as_ref()
-                .is_some_and(|o| !o.split(',').any(|part| name.contains(part)))
-            {
+            let name = point_name(lm, lc);
+            if !only_matches(only.as_deref(), &name) {
                 continue;
             }
             let attempts = attempt_scenes(&template, &tier, lm, lc)?;
@@ -629,7 +644,9 @@ pub fn run(args: &[String]) -> Result<()> {
 
 /// `--merge a.csv,b.csv,…`: the diagram, tables and report of the points of several sweeps'
 /// `phase_diagram.csv` (`validate/merge.rs`), nothing run but the statistical models on the
-/// tier's medium (a few seconds) that the report's fractal dimensions are compared with.
+/// tier's medium that the report's fractal dimensions are compared with (a few seconds,
+/// after the release build of `pfsph` if it is not up to date). The diagram's axes and the
+/// report's rows cover the tier's grid and every merged point, on it or not.
 fn merge_tables(
     args: &[String],
     tables: &str,
@@ -648,14 +665,31 @@ fn merge_tables(
         .filter(|t| !t.trim().is_empty())
         .map(|t| PathBuf::from(t.trim()))
         .collect();
-    let mut merged = merge::merge(&tables)?;
-    // `--only a,b`: the points whose name contains any of the comma-separated parts.
-    if let Some(o) = only {
-        merged.retain(|(p, _)| o.split(',').any(|part| p.name.contains(part)));
-    }
+    let merged = merge::merge(&tables, |name| only_matches(only, name))?;
     let Some((first, _)) = merged.first() else {
         bail!("--merge: no point left to draw (the tables are empty or --only matched none)");
     };
+    // The folder written must not hold a table being read.
+    if let Ok(written) = out.join("phase_diagram.csv").canonicalize()
+        && let Some(t) = tables
+            .iter()
+            .find(|t| t.canonicalize().is_ok_and(|t| t == written))
+    {
+        bail!(
+            "--merge: {} is one of the tables read and would be overwritten: give another --out",
+            t.display()
+        );
+    }
+    let mut tier = tier.clone();
+    let union = |grid: &[f64], values: Vec<f64>| {
+        let mut v: Vec<f64> = grid.iter().copied().chain(values).collect();
+        v.sort_by(f64::total_cmp);
+        v.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+        v
+    };
+    tier.log_m = union(&tier.log_m, merged.iter().map(|(p, _)| p.log_m).collect());
+    tier.log_ca = union(&tier.log_ca, merged.iter().map(|(p, _)| p.log_ca).collect());
+    let tier = &tier;
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     // The statistical models on the tier's medium, grown from the scene of the first point
     // (every point shares the medium).
@@ -980,12 +1014,33 @@ fn num(v: &serde_json::Value) -> f64 {
 /// before it was recorded, from its other numbers: We_Δx/Re · μ_max/μ_min, with
 /// We_Δx = ρ v² Δx/σ, Re = ρ v w/μ_min and μ_max/μ_min = max(M, 1/M) (NaN without them).
 fn capillary_particle(d: &serde_json::Value) -> f64 {
-    let recorded = num(&d["capillary_particle"]);
+    capillary_particle_or_derived(
+        num(&d["capillary_particle"]),
+        num(&d["weber_particle"]),
+        num(&d["reynolds"]),
+        num(&d["m"]),
+    )
+}
+
+/// The particle capillary number as recorded, or, for a record written before it was
+/// (NaN), derived from the particle Weber number, the Reynolds number on the throat and M:
+/// Ca_Δx = We_Δx/Re · max(M, 1/M) (the larger viscosity over the one Re is taken with).
+pub fn capillary_particle_or_derived(recorded: f64, weber: f64, reynolds: f64, m: f64) -> f64 {
     if recorded.is_finite() {
         return recorded;
     }
-    let m = num(&d["m"]);
-    num(&d["weber_particle"]) / num(&d["reynolds"]) * m.max(1.0 / m)
+    weber / reynolds * m.max(1.0 / m)
+}
+
+/// The point's name, its folder under `<out>/points/`.
+pub fn point_name(log_m: f64, log_ca: f64) -> String {
+    format!("logM{log_m:+.1}_logCa{log_ca:+.1}")
+}
+
+/// `--only a,b`: whether the point's name contains any of the comma-separated parts (every
+/// point without `--only`).
+fn only_matches(only: Option<&str>, name: &str) -> bool {
+    only.is_none_or(|o| o.split(',').any(|part| name.contains(part)))
 }
 
 fn collect(

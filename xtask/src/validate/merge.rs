@@ -5,27 +5,39 @@
 //! day, a point on another machine, a point rerun with other settings. Each piece writes its
 //! own `phase_diagram.csv`; this reads them back ([`read_csv`]), point by point, and draws
 //! the diagram, the tables and the report of all of them together ([`merge`]), without
-//! running anything. A point in more than one table is taken from the last table listed,
-//! and the report names the table each point came from.
+//! running anything. A point is identified by its name (log M and log Ca to 0.1 decade, as
+//! its folder is named): one in more than one table is taken from the last table listed,
+//! and the report names the table each point came from. The tables must come from the tier
+//! named (`--quick` or `--full`) and the same medium; nothing in a table records which.
 //!
-//! The tables are read by their header, so those written before a column existed (the
-//! particle Weber and capillary numbers, the shifting coefficient, …) read it as not
-//! measured (NaN); the point's name, coordinates, regime and breakthrough saturation are
-//! required. The saturation profiles and pattern thumbnails are not in the tables: a merged
-//! diagram has no `saturation_profiles.png` or `patterns.png` (they stay in each sweep's
-//! folder).
+//! The tables are read by their header, so those written before a column existed read it
+//! as follows: `ca`, `m` and `log_ca_measured` derived from the other columns; the particle
+//! capillary number derived from the particle Weber number, Re and M as the sweep derives
+//! it for old summaries (NaN without them); `shifting` 0 (no shifting during the run
+//! before the column existed), `viscosity_factor` 1 and `attempts` 1 (before the retries),
+//! `steps` and `particles` 0, `status` "missing", any other number NaN (not measured).
+//! `log_m`, `log_ca`, `regime` and `saturation_breakthrough` are required. The saturation
+//! profiles and pattern thumbnails are not in the tables: a merged diagram has no
+//! `saturation_profiles.png` or `patterns.png` (they stay in each sweep's folder), and its
+//! `phase_diagram.json` no `fractal_estimator`.
 
-use super::PointResult;
-use anyhow::{Context, Result, bail};
+use super::{PointResult, capillary_particle_or_derived, point_name};
+use anyhow::{Context, Result, anyhow, bail};
 use std::path::{Path, PathBuf};
+use std::str::FromStr;
 
 /// Columns a table must have: where the point sits and what it did.
 const REQUIRED: [&str; 4] = ["log_m", "log_ca", "regime", "saturation_breakthrough"];
 
-/// The point's name, as the sweep names its folder.
-pub fn point_name(log_m: f64, log_ca: f64) -> String {
-    format!("logM{log_m:+.1}_logCa{log_ca:+.1}")
-}
+/// The regimes a table can hold: the four of the classifier, and `none` for a point that
+/// did not reach an analysis (a failed run).
+const REGIMES: [&str; 5] = [
+    "viscous_fingering",
+    "capillary_fingering",
+    "stable",
+    "crossover",
+    "none",
+];
 
 /// Split one CSV line on the commas outside double quotes (the `status` column is quoted
 /// and can hold an error message with commas); the quotes are removed.
@@ -40,6 +52,43 @@ fn fields(line: &str) -> Vec<String> {
         }
     }
     out
+}
+
+/// One data line of a table, with what its errors name.
+struct Row<'a> {
+    path: &'a Path,
+    line: usize,
+    header: &'a [String],
+    values: Vec<String>,
+}
+
+impl Row<'_> {
+    fn text(&self, name: &str) -> Option<&str> {
+        self.header
+            .iter()
+            .position(|h| h.trim() == name)
+            .map(|c| self.values[c].trim())
+    }
+
+    /// A number; NaN where the column is absent (an older table).
+    fn number(&self, name: &str) -> Result<f64> {
+        self.parse(name, f64::NAN, "a number")
+    }
+
+    /// A value of type `T`, `absent` where the column is absent; one that does not parse is
+    /// an error naming the file, line, column and value.
+    fn parse<T: FromStr>(&self, name: &str, absent: T, expected: &str) -> Result<T> {
+        match self.text(name) {
+            None => Ok(absent),
+            Some(v) => v.parse::<T>().map_err(|_| {
+                anyhow!(
+                    "--merge: {} line {}: column `{name}` holds `{v}`, not {expected}",
+                    self.path.display(),
+                    self.line
+                )
+            }),
+        }
+    }
 }
 
 /// The points of one `phase_diagram.csv` written by `validate` (any version of its columns).
@@ -57,9 +106,8 @@ pub fn read_csv(path: &Path) -> Result<Vec<PointResult>> {
         );
     };
     let header = fields(header);
-    let column = |name: &str| header.iter().position(|h| h.trim() == name);
     for name in REQUIRED {
-        if column(name).is_none() {
+        if !header.iter().any(|h| h.trim() == name) {
             bail!(
                 "--merge: {} has no column `{name}`: expected a phase_diagram.csv written by `cargo xtask validate` (header {})",
                 path.display(),
@@ -67,85 +115,87 @@ pub fn read_csv(path: &Path) -> Result<Vec<PointResult>> {
             );
         }
     }
-    let mut points = Vec::new();
+    let mut points: Vec<PointResult> = Vec::new();
     for (i, line) in lines {
-        let row = fields(line);
-        if row.len() != header.len() {
+        let row = Row {
+            path,
+            line: i + 1,
+            header: &header,
+            values: fields(line),
+        };
+        if row.values.len() != header.len() {
             bail!(
                 "--merge: {} line {}: {} fields where the header has {}",
                 path.display(),
-                i + 1,
-                row.len(),
+                row.line,
+                row.values.len(),
                 header.len()
             );
         }
-        let text = |name: &str| column(name).map(|c| row[c].trim());
-        // A number, NaN where the column is absent (an older table); a value that does not
-        // parse is an error naming the file, line, column and value.
-        let number = |name: &str| -> Result<f64> {
-            match text(name) {
-                None => Ok(f64::NAN),
-                Some(v) => v.parse::<f64>().map_err(|_| {
-                    anyhow::anyhow!(
-                        "--merge: {} line {}: column `{name}` holds `{v}`, not a number",
-                        path.display(),
-                        i + 1
-                    )
-                }),
-            }
-        };
-        let whole = |name: &str, absent: u64| -> Result<u64> {
-            match text(name) {
-                None => Ok(absent),
-                Some(v) => v.parse::<u64>().map_err(|_| {
-                    anyhow::anyhow!(
-                        "--merge: {} line {}: column `{name}` holds `{v}`, not a whole number",
-                        path.display(),
-                        i + 1
-                    )
-                }),
-            }
-        };
-        let (log_m, log_ca) = (number("log_m")?, number("log_ca")?);
+        let (log_m, log_ca) = (row.number("log_m")?, row.number("log_ca")?);
         if !log_m.is_finite() || !log_ca.is_finite() {
             bail!(
                 "--merge: {} line {}: log_m and log_ca must be finite, got {log_m} and {log_ca}",
                 path.display(),
-                i + 1
+                row.line
+            );
+        }
+        let name = point_name(log_m, log_ca);
+        if points.iter().any(|p| p.name == name) {
+            bail!(
+                "--merge: {} line {}: a second row for {name} in one table",
+                path.display(),
+                row.line
+            );
+        }
+        let regime = row.text("regime").unwrap_or_default().to_string();
+        if !REGIMES.contains(&regime.as_str()) {
+            bail!(
+                "--merge: {} line {}: column `regime` holds `{regime}`, not one of {}",
+                path.display(),
+                row.line,
+                REGIMES.join(", ")
             );
         }
         let or = |v: f64, fallback: f64| if v.is_nan() { fallback } else { v };
-        let ca_measured = number("ca_measured")?;
+        let m = or(row.number("m")?, 10f64.powf(log_m));
+        let ca_measured = row.number("ca_measured")?;
+        let weber_particle = row.number("weber_particle")?;
+        let reynolds = row.number("reynolds")?;
         points.push(PointResult {
-            name: point_name(log_m, log_ca),
+            name,
             log_ca,
             log_m,
-            ca: or(number("ca")?, 10f64.powf(log_ca)),
-            m: or(number("m")?, 10f64.powf(log_m)),
-            log_ca_measured: or(number("log_ca_measured")?, ca_measured.log10()),
+            ca: or(row.number("ca")?, 10f64.powf(log_ca)),
+            m,
+            log_ca_measured: or(row.number("log_ca_measured")?, ca_measured.log10()),
             ca_measured,
-            regime: text("regime").unwrap_or("none").to_string(),
-            saturation_breakthrough: number("saturation_breakthrough")?,
-            fractal_dimension: number("fractal_dimension")?,
+            regime,
+            saturation_breakthrough: row.number("saturation_breakthrough")?,
+            fractal_dimension: row.number("fractal_dimension")?,
             fractal_estimator: String::new(),
-            trapped_fraction: number("trapped_fraction")?,
-            front_width: number("front_width_m")?,
-            fingers: number("fingers")?,
-            film_fill: number("film_fill")?,
-            film_reach: number("film_reach")?,
-            breakthrough_time: number("breakthrough_time_s")?,
-            reynolds: number("reynolds")?,
-            weber_particle: number("weber_particle")?,
-            capillary_particle: number("capillary_particle")?,
-            unresolved_fraction: number("unresolved_fraction")?,
-            viscosity_factor: number("viscosity_factor")?,
-            // A table without the column ran before shifting during the run existed.
-            shifting: or(number("shifting")?, 0.0),
-            attempts: u32::try_from(whole("attempts", 1)?).unwrap_or(u32::MAX),
-            steps: whole("steps", 0)?,
-            particles: whole("particles", 0)?,
-            wall_seconds: number("wall_seconds")?,
-            status: text("status").unwrap_or("missing").to_string(),
+            trapped_fraction: row.number("trapped_fraction")?,
+            front_width: row.number("front_width_m")?,
+            fingers: row.number("fingers")?,
+            film_fill: row.number("film_fill")?,
+            film_reach: row.number("film_reach")?,
+            breakthrough_time: row.number("breakthrough_time_s")?,
+            reynolds,
+            weber_particle,
+            capillary_particle: capillary_particle_or_derived(
+                row.number("capillary_particle")?,
+                weber_particle,
+                reynolds,
+                m,
+            ),
+            unresolved_fraction: row.number("unresolved_fraction")?,
+            viscosity_factor: or(row.number("viscosity_factor")?, 1.0),
+            shifting: or(row.number("shifting")?, 0.0),
+            attempts: row.parse("attempts", 1u32, "a whole number")?,
+            steps: row.parse("steps", 0u64, "a whole number")?,
+            particles: row.parse("particles", 0u64, "a whole number")?,
+            wall_seconds: row.number("wall_seconds")?,
+            status: row.text("status").unwrap_or("missing").to_string(),
             profile: Vec::new(),
             pattern: None,
         });
@@ -153,15 +203,19 @@ pub fn read_csv(path: &Path) -> Result<Vec<PointResult>> {
     Ok(points)
 }
 
-/// The points of all the tables, one per (log M, log Ca), sorted by log M then log Ca, each
-/// with the table it was taken from: where tables share a point, the last listed wins.
-pub fn merge(tables: &[PathBuf]) -> Result<Vec<(PointResult, PathBuf)>> {
+/// The points of all the tables that `keep` keeps (by name), one per name, sorted by log M
+/// then log Ca, each with the table it was taken from: where tables share a point, the last
+/// listed wins (said on stderr).
+pub fn merge(
+    tables: &[PathBuf],
+    keep: impl Fn(&str) -> bool,
+) -> Result<Vec<(PointResult, PathBuf)>> {
     if tables.is_empty() {
         bail!("--merge: no table given: expected --merge a.csv,b.csv,…");
     }
     let mut merged: Vec<(PointResult, PathBuf)> = Vec::new();
     for table in tables {
-        for point in read_csv(table)? {
+        for point in read_csv(table)?.into_iter().filter(|p| keep(&p.name)) {
             match merged.iter_mut().find(|(p, _)| p.name == point.name) {
                 Some(slot) => {
                     eprintln!(
@@ -231,7 +285,7 @@ mod tests {
             breakthrough_time: 2.5e-3,
             reynolds: 1.373,
             weber_particle: 0.0004,
-            capillary_particle: f64::NAN,
+            capillary_particle: 0.0364,
             unresolved_fraction: 0.0013,
             viscosity_factor: 1.0,
             shifting: 1.0,
@@ -258,7 +312,7 @@ mod tests {
             "the quoted status keeps its commas"
         );
         assert_eq!(read[0].steps, 123_456);
-        assert!(read[0].capillary_particle.is_nan());
+        assert!((read[0].capillary_particle - 0.0364).abs() < 1e-12);
         assert!((read[1].saturation_breakthrough - 0.5499).abs() < 1e-12);
         let second = d.join("b.csv");
         super::super::write_csv(&second, &read).unwrap();
@@ -295,7 +349,7 @@ mod tests {
         let (a, b) = (d.join("a.csv"), d.join("b.csv"));
         super::super::write_csv(&a, &[point(1.0, -2.0, 0.70), point(-1.0, -1.0, 0.43)]).unwrap();
         super::super::write_csv(&b, &[point(1.0, -2.0, 0.71), point(0.0, -3.0, 0.48)]).unwrap();
-        let merged = merge(&[a.clone(), b.clone()]).unwrap();
+        let merged = merge(&[a.clone(), b.clone()], |_| true).unwrap();
         let got: Vec<(&str, f64, &Path)> = merged
             .iter()
             .map(|(p, t)| (p.name.as_str(), p.saturation_breakthrough, t.as_path()))
@@ -360,11 +414,32 @@ mod tests {
             "{e}"
         );
         let e = err(
+            "regime.csv",
+            Some("log_m,log_ca,regime,saturation_breakthrough\n1,-2,stabel,0.7\n"),
+        );
+        assert!(
+            e.contains("regime.csv line 2: column `regime` holds `stabel`, not one of"),
+            "{e}"
+        );
+        let e = err(
+            "twice.csv",
+            Some(
+                "log_m,log_ca,regime,saturation_breakthrough\n1,-2,stable,0.7\n1,-2,stable,0.71\n",
+            ),
+        );
+        assert!(
+            e.contains("twice.csv line 3: a second row for logM+1.0_logCa-2.0"),
+            "{e}"
+        );
+        let e = err(
             "inf.csv",
             Some("log_m,log_ca,regime,saturation_breakthrough\ninf,-2,stable,0.7\n"),
         );
-        assert!(e.contains("log_m and log_ca must be finite"), "{e}");
-        let e = format!("{:#}", merge(&[]).unwrap_err());
+        assert!(
+            e.contains("inf.csv line 2: log_m and log_ca must be finite"),
+            "{e}"
+        );
+        let e = format!("{:#}", merge(&[], |_| true).unwrap_err());
         assert!(e.contains("no table given"), "{e}");
     }
 
@@ -388,6 +463,65 @@ mod tests {
         let e = format!("{e:#}");
         assert!(
             e.contains("--merge: reading") && e.contains("nowhere.csv"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn an_intermediate_table_derives_the_particle_capillary_number_and_the_rates() {
+        let d = dir("intermediate");
+        let f = d.join("mid.csv");
+        // The columns of the records between the particle Weber and capillary numbers,
+        // less `ca`, `m` and `log_ca_measured`.
+        std::fs::write(
+            &f,
+            "log_m,log_ca,ca_measured,regime,saturation_breakthrough,reynolds,weber_particle,viscosity_factor,steps,status\n\
+             -1,0,1.0e0,viscous_fingering,0.4614,1.373,0.5,1,124482,\"completed\"\n",
+        )
+        .unwrap();
+        let p = &read_csv(&f).unwrap()[0];
+        // We_Δx/Re · max(M, 1/M) = 0.5/1.373 · 10.
+        assert!((p.capillary_particle - 0.5 / 1.373 * 10.0).abs() < 1e-12);
+        assert!((p.m - 0.1).abs() < 1e-15 && (p.ca - 1.0).abs() < 1e-15);
+        assert_eq!(p.log_ca_measured, 0.0);
+        assert!(p.fractal_dimension.is_nan(), "an absent measurement is NaN");
+        assert_eq!((p.attempts, p.particles), (1, 0));
+    }
+
+    #[test]
+    fn only_the_kept_points_are_merged() {
+        let d = dir("keep");
+        let (a, b) = (d.join("a.csv"), d.join("b.csv"));
+        super::super::write_csv(&a, &[point(1.0, -2.0, 0.70), point(-1.0, -1.0, 0.43)]).unwrap();
+        super::super::write_csv(&b, &[point(1.0, -2.0, 0.71)]).unwrap();
+        let merged = merge(&[a.clone(), b], |name| name.starts_with("logM-")).unwrap();
+        assert_eq!(merged.len(), 1);
+        assert_eq!(
+            (merged[0].0.name.as_str(), merged[0].1.as_path()),
+            ("logM-1.0_logCa-1.0", a.as_path())
+        );
+    }
+
+    #[test]
+    fn the_sweep_checks_its_merge_options_before_reading_or_writing() {
+        let args = |a: &[&str]| a.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        let run = |a: &[&str]| format!("{:#}", super::super::run(&args(a)).unwrap_err());
+        let e = run(&["--full", "--merge"]);
+        assert!(e.contains("--merge needs a comma-separated list"), "{e}");
+        let e = run(&["--full", "--merge", "--out", "x"]);
+        assert!(e.contains("--merge needs a comma-separated list"), "{e}");
+        let e = run(&["--merge", "a.csv"]);
+        assert!(e.contains("--merge needs --quick or --full"), "{e}");
+        let d = dir("options");
+        let t = d.join("phase_diagram.csv");
+        super::super::write_csv(&t, &[point(1.0, -2.0, 0.70)]).unwrap();
+        let table = t.display().to_string();
+        let e = run(&["--full", "--merge", &table, "--only", "logM-3"]);
+        assert!(e.contains("no point left to draw"), "{e}");
+        let folder = d.display().to_string();
+        let e = run(&["--full", "--merge", &table, "--out", &folder]);
+        assert!(
+            e.contains("is one of the tables read and would be overwritten"),
             "{e}"
         );
     }
