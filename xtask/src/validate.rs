@@ -1126,7 +1126,7 @@ fn write_csv(path: &Path, results: &[PointResult]) -> Result<()> {
     );
     for r in results {
         s.push_str(&format!(
-            "{},{},{:e},{:e},{:.4},{:e},{},{:.4},{:.4},{:.4},{:e},{},{:.4},{:.4},{:e},{:.3},{:.4},{:.4},{:.4},{},{},{},{},{},{:.1},\"{}\"\n",
+            "{},{},{:e},{:e},{:.4},{:e},{},{:.6},{:.6},{:.6},{:e},{},{:.6},{:.6},{:e},{:.3},{:e},{:e},{:e},{},{},{},{},{},{:.1},\"{}\"\n",
             r.log_m,
             r.log_ca,
             r.m,
@@ -1152,7 +1152,7 @@ fn write_csv(path: &Path, results: &[PointResult]) -> Result<()> {
             r.steps,
             r.particles,
             r.wall_seconds,
-            r.status.replace('"', "'")
+            r.status.replace('"', "'").replace(['\n', '\r'], " ")
         ));
     }
     std::fs::write(path, s)?;

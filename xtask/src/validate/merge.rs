@@ -19,7 +19,9 @@
 //! `log_m`, `log_ca`, `regime` and `saturation_breakthrough` are required. The saturation
 //! profiles and pattern thumbnails are not in the tables: a merged diagram has no
 //! `saturation_profiles.png` or `patterns.png` (they stay in each sweep's folder), and its
-//! `phase_diagram.json` no `fractal_estimator`.
+//! `phase_diagram.json` no `fractal_estimator`. Tables written before 2026-12-23 hold the
+//! saturations, D and the film fill and reach to 4 digits (6 since), so a merged report's 3
+//! can differ by one in the last digit from the report written beside such a table.
 
 use super::{PointResult, capillary_particle_or_derived, point_name};
 use anyhow::{Context, Result, anyhow, bail};
@@ -284,7 +286,7 @@ mod tests {
             film_reach: 0.6012,
             breakthrough_time: 2.5e-3,
             reynolds: 1.373,
-            weber_particle: 0.0004,
+            weber_particle: 4.0e-6,
             capillary_particle: 0.0364,
             unresolved_fraction: 0.0013,
             viscosity_factor: 1.0,
@@ -293,7 +295,7 @@ mod tests {
             steps: 123_456,
             particles: 13_560,
             wall_seconds: 1234.5,
-            status: "failed: a, b".into(),
+            status: "failed: a, b\nsecond line".into(),
             ..Default::default()
         }
     }
@@ -308,8 +310,12 @@ mod tests {
         assert_eq!(read.len(), 2);
         assert_eq!(read[1].name, "logM+1.0_logCa-2.5");
         assert_eq!(
-            read[0].status, "failed: a, b",
-            "the quoted status keeps its commas"
+            read[0].status, "failed: a, b second line",
+            "the quoted status keeps its commas, on one line"
+        );
+        assert_eq!(
+            read[0].weber_particle, 4.0e-6,
+            "written in full, not to 4 decimals"
         );
         assert_eq!(read[0].steps, 123_456);
         assert!((read[0].capillary_particle - 0.0364).abs() < 1e-12);
