@@ -605,14 +605,7 @@ pub fn run(args: &[String]) -> Result<()> {
             .total_cmp(&b.log_m)
             .then(a.log_ca.total_cmp(&b.log_ca))
     });
-    std::fs::write(
-        out.join("phase_diagram.json"),
-        serde_json::to_string_pretty(&results)?,
-    )?;
-    write_csv(&out.join("phase_diagram.csv"), &results)?;
-    let shift = plots::reference_shift(&template)?;
-    plots::phase_diagram(&out.join("phase_diagram.png"), &results, &tier, shift)?;
-    plots::phase_diagram_svg(&out.join("phase_diagram.svg"), &results, &tier, shift)?;
+    let shift = write_diagram(&out, &results, &tier, &template)?;
     plots::saturation_profiles(&out.join("saturation_profiles.png"), &results)?;
     plots::patterns(&out.join("patterns.png"), &results, &tier)?;
     // The statistical models on the same pore space, for the fractal dimensions: every point
@@ -640,6 +633,25 @@ pub fn run(args: &[String]) -> Result<()> {
         out.join("report.md").display()
     );
     Ok(())
+}
+
+/// `phase_diagram.{json,csv,png,svg}` of the points, for the sweep and for `--merge`;
+/// returns the reference schematic's shift of the capillary boundary, for the report.
+fn write_diagram(
+    out: &Path,
+    results: &[PointResult],
+    tier: &Tier,
+    template: &toml::Table,
+) -> Result<f64> {
+    std::fs::write(
+        out.join("phase_diagram.json"),
+        serde_json::to_string_pretty(results)?,
+    )?;
+    write_csv(&out.join("phase_diagram.csv"), results)?;
+    let shift = plots::reference_shift(template)?;
+    plots::phase_diagram(&out.join("phase_diagram.png"), results, tier, shift)?;
+    plots::phase_diagram_svg(&out.join("phase_diagram.svg"), results, tier, shift)?;
+    Ok(shift)
 }
 
 /// `--merge a.csv,b.csv,…`: the diagram, tables and report of the points of several sweeps'
@@ -704,14 +716,7 @@ fn merge_tables(
     let ensembles = baselines::run(&pfsph, &scene_path, BASELINE_SEEDS)?;
     std::fs::write(out.join("baselines.csv"), baselines::csv(&ensembles))?;
     let results: Vec<PointResult> = merged.iter().map(|(p, _)| p.clone()).collect();
-    std::fs::write(
-        out.join("phase_diagram.json"),
-        serde_json::to_string_pretty(&results)?,
-    )?;
-    write_csv(&out.join("phase_diagram.csv"), &results)?;
-    let shift = plots::reference_shift(template)?;
-    plots::phase_diagram(&out.join("phase_diagram.png"), &results, tier, shift)?;
-    plots::phase_diagram_svg(&out.join("phase_diagram.svg"), &results, tier, shift)?;
+    let shift = write_diagram(&out, &results, tier, template)?;
     let mut report = plots::report(&results, tier, shift, None, tier.template, &ensembles);
     report.push_str(&merge::sources_section(&merged));
     std::fs::write(out.join("report.md"), report)?;

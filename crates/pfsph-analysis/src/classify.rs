@@ -76,6 +76,14 @@ pub enum Regime {
 }
 
 impl Regime {
+    /// Every regime, in the order of the enum.
+    pub const ALL: [Regime; 4] = [
+        Regime::ViscousFingering,
+        Regime::CapillaryFingering,
+        Regime::Stable,
+        Regime::Crossover,
+    ];
+
     /// snake_case name, as in the JSON report.
     pub fn as_str(self) -> &'static str {
         match self {

@@ -25,21 +25,18 @@
 
 use super::{PointResult, capillary_particle_or_derived, point_name};
 use anyhow::{Context, Result, anyhow, bail};
+use pfsph_analysis::Regime;
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
 /// Columns a table must have: where the point sits and what it did.
 const REQUIRED: [&str; 4] = ["log_m", "log_ca", "regime", "saturation_breakthrough"];
 
-/// The regimes a table can hold: the four of the classifier, and `none` for a point that
-/// did not reach an analysis (a failed run).
-const REGIMES: [&str; 5] = [
-    "viscous_fingering",
-    "capillary_fingering",
-    "stable",
-    "crossover",
-    "none",
-];
+/// Whether a table can hold `regime`: one of the classifier's ([`Regime::as_str`]), or
+/// `none` for a point that did not reach an analysis (a failed run).
+fn known_regime(regime: &str) -> bool {
+    regime == "none" || Regime::ALL.iter().any(|r| r.as_str() == regime)
+}
 
 /// Split one CSV line on the commas outside double quotes (the `status` column is quoted
 /// and can hold an error message with commas); the quotes are removed.
@@ -151,12 +148,12 @@ pub fn read_csv(path: &Path) -> Result<Vec<PointResult>> {
             );
         }
         let regime = row.text("regime").unwrap_or_default().to_string();
-        if !REGIMES.contains(&regime.as_str()) {
+        if !known_regime(&regime) {
             bail!(
-                "--merge: {} line {}: column `regime` holds `{regime}`, not one of {}",
+                "--merge: {} line {}: column `regime` holds `{regime}`, not one of {}, none",
                 path.display(),
                 row.line,
-                REGIMES.join(", ")
+                Regime::ALL.map(Regime::as_str).join(", ")
             );
         }
         let or = |v: f64, fallback: f64| if v.is_nan() { fallback } else { v };
@@ -267,6 +264,15 @@ mod tests {
         d
     }
 
+    /// Two tables `a.csv` and `b.csv` written by the sweep, in a folder of their own.
+    fn two_tables(tag: &str, a: &[PointResult], b: &[PointResult]) -> (PathBuf, PathBuf) {
+        let d = dir(tag);
+        let (ta, tb) = (d.join("a.csv"), d.join("b.csv"));
+        super::super::write_csv(&ta, a).unwrap();
+        super::super::write_csv(&tb, b).unwrap();
+        (ta, tb)
+    }
+
     fn point(log_m: f64, log_ca: f64, s_bt: f64) -> PointResult {
         PointResult {
             name: point_name(log_m, log_ca),
@@ -351,10 +357,11 @@ mod tests {
 
     #[test]
     fn the_last_table_listed_wins_a_shared_point_and_the_points_are_sorted() {
-        let d = dir("wins");
-        let (a, b) = (d.join("a.csv"), d.join("b.csv"));
-        super::super::write_csv(&a, &[point(1.0, -2.0, 0.70), point(-1.0, -1.0, 0.43)]).unwrap();
-        super::super::write_csv(&b, &[point(1.0, -2.0, 0.71), point(0.0, -3.0, 0.48)]).unwrap();
+        let (a, b) = two_tables(
+            "wins",
+            &[point(1.0, -2.0, 0.70), point(-1.0, -1.0, 0.43)],
+            &[point(1.0, -2.0, 0.71), point(0.0, -3.0, 0.48)],
+        );
         let merged = merge(&[a.clone(), b.clone()], |_| true).unwrap();
         let got: Vec<(&str, f64, &Path)> = merged
             .iter()
@@ -496,10 +503,11 @@ mod tests {
 
     #[test]
     fn only_the_kept_points_are_merged() {
-        let d = dir("keep");
-        let (a, b) = (d.join("a.csv"), d.join("b.csv"));
-        super::super::write_csv(&a, &[point(1.0, -2.0, 0.70), point(-1.0, -1.0, 0.43)]).unwrap();
-        super::super::write_csv(&b, &[point(1.0, -2.0, 0.71)]).unwrap();
+        let (a, b) = two_tables(
+            "keep",
+            &[point(1.0, -2.0, 0.70), point(-1.0, -1.0, 0.43)],
+            &[point(1.0, -2.0, 0.71)],
+        );
         let merged = merge(&[a.clone(), b], |name| name.starts_with("logM-")).unwrap();
         assert_eq!(merged.len(), 1);
         assert_eq!(
@@ -546,19 +554,7 @@ mod tests {
             let points = read_csv(&table).unwrap();
             assert!(!points.is_empty(), "{}", table.display());
             for p in &points {
-                assert!(
-                    [
-                        "viscous_fingering",
-                        "capillary_fingering",
-                        "stable",
-                        "crossover",
-                        "none"
-                    ]
-                    .contains(&p.regime.as_str()),
-                    "{}: {}",
-                    table.display(),
-                    p.regime
-                );
+                assert!(known_regime(&p.regime), "{}: {}", table.display(), p.regime);
                 assert!(
                     p.regime == "none" || (0.0..=1.0).contains(&p.saturation_breakthrough),
                     "{}: {}",
