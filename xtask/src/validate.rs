@@ -1,4 +1,4 @@
-//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--reynolds R] [--fixed-fluids] [--dx X] [--shifting A] [--plan] [--merge a.csv,b.csv,…]`:
+//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--reynolds R] [--fixed-fluids] [--dx X] [--shifting A] [--kappa K] [--plan] [--merge a.csv,b.csv,…]`:
 //! the drainage phase diagram.
 //!
 //! Every point of a (log M, log Ca) grid is a drainage run of `configs/drainage.toml` (quick
@@ -30,7 +30,11 @@
 //! (m), for a resolution study of the same micromodel; `--shifting A` sets the coefficient of
 //! particle shifting during the run at every point (`[shifting] coefficient = A`, Lind et
 //! al. 2012; default [`DEFAULT_SHIFTING`], `--shifting 0` turns it off, which reproduces the
-//! records made before it was the default). A point the density guard stops is rerun
+//! records made before it was the default); `--kappa K` sets the like/cross cohesion convention
+//! of the pair-wise forces at every point (`[interface] kappa = K`, s_nw = κ s; below 1, default
+//! the template's, which is the calibration's 0.5): a smaller κ gives the same σ and θ with a
+//! weaker like-phase cohesion, hence a weaker yield (docs/validation.md, "The resistance of the
+//! pair-wise-force fluid"), and uses the uncorrected lattice-sum map. A point the density guard stops is rerun
 //! ([`Tier::retries`]) with both viscosities doubled; one that ran without shifting is
 //! first rerun at the same viscosities with shifting ([`RETRY_SHIFTING`]). The report
 //! marks it. `--merge a.csv,b.csv,…` runs no point: it draws the diagram, tables and report
@@ -287,6 +291,29 @@ fn parse_shifting(s: &str) -> Result<f64> {
     )
 }
 
+/// The template named in the report, with the `[interface] kappa` that `--kappa` set (the
+/// calibration's default 0.5 otherwise).
+fn template_label(template: &toml::Table, tier: &Tier) -> String {
+    match get_f64(template, &["interface", "kappa"]) {
+        Ok(k) => format!(
+            "`{}` with `[interface] kappa = {k}` (`--kappa`: s_nw = κ s, a weaker like-phase cohesion than the default 0.5 at the same σ; the uncorrected lattice-sum map)",
+            tier.template
+        ),
+        Err(_) => format!("`{}`", tier.template),
+    }
+}
+
+/// The cohesion convention κ = s_nw/s of `--kappa`: finite and below 1 (immiscibility, as
+/// the calibration requires).
+fn parse_kappa(s: &str) -> Result<f64> {
+    checked_number(
+        "--kappa",
+        s,
+        |k| k < 1.0,
+        "a finite κ = s_nw/s below 1 (the fluids are miscible at κ ≥ 1)",
+    )
+}
+
 /// The particle spacing of `--dx` (m): finite, positive, and at most half the throat (a
 /// throat needs two particles across to be open at all).
 fn parse_dx(s: &str, throat: f64) -> Result<f64> {
@@ -398,7 +425,11 @@ pub fn run(args: &[String]) -> Result<()> {
     let out = arg_value(args, "--out")
         .map(PathBuf::from)
         .unwrap_or_else(|| {
-            let suffix = seed.map_or(String::new(), |s| format!("_seed{s}"));
+            let mut suffix = seed.map_or(String::new(), |s| format!("_seed{s}"));
+            // Another cohesion convention is another sweep: its own folder.
+            if let Some(k) = arg_value(args, "--kappa") {
+                suffix.push_str(&format!("_kappa{}", k.trim()));
+            }
             // A merge does not write over the sweep's own folder.
             let merged = if merging.is_some() { "_merged" } else { "" };
             crate::root()
@@ -428,12 +459,13 @@ pub fn run(args: &[String]) -> Result<()> {
                 "--fixed-fluids",
                 "--dx",
                 "--shifting",
+                "--kappa",
                 "--merge",
             ]
             .contains(&a.as_str())
         {
             bail!(
-                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --plan, --merge a.csv,b.csv,…"
+                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --kappa K, --plan, --merge a.csv,b.csv,…"
             );
         }
     }
@@ -451,6 +483,15 @@ pub fn run(args: &[String]) -> Result<()> {
             .and_then(|r| r.as_table_mut())
             .with_context(|| format!("--dx: {} has no [resolution]", template_path.display()))?
             .insert("dx".into(), toml::Value::Float(dx));
+    }
+    // `--kappa K`: the pair-wise forces' cohesion convention at every point.
+    if let Some(k) = arg_value(args, "--kappa") {
+        let k = parse_kappa(k)?;
+        template
+            .get_mut("interface")
+            .and_then(|r| r.as_table_mut())
+            .with_context(|| format!("--kappa: {} has no [interface]", template_path.display()))?
+            .insert("kappa".into(), toml::Value::Float(k));
     }
     let rows = whole_number(args, "--rows", 1, "a whole number of post rows ≥ 1")?;
     // `--rows N` and `--seed N` set keys of the template's `[geometry.medium]`.
@@ -624,7 +665,7 @@ pub fn run(args: &[String]) -> Result<()> {
         &tier,
         shift,
         Some(sweep_seconds),
-        tier.template,
+        &template_label(&template, &tier),
         &ensembles,
     );
     std::fs::write(out.join("report.md"), report)?;
@@ -717,7 +758,8 @@ fn merge_tables(
     std::fs::write(out.join("baselines.csv"), baselines::csv(&ensembles))?;
     let results: Vec<PointResult> = merged.iter().map(|(p, _)| p.clone()).collect();
     let shift = write_diagram(&out, &results, tier, template)?;
-    let mut report = plots::report(&results, tier, shift, None, tier.template, &ensembles);
+    let label = template_label(template, tier);
+    let mut report = plots::report(&results, tier, shift, None, &label, &ensembles);
     report.push_str(&merge::sources_section(&merged));
     std::fs::write(out.join("report.md"), report)?;
     eprintln!(
@@ -1272,11 +1314,12 @@ mod tests {
         assert!(parse_list("--log-ca", "-9").is_err());
     }
 
-    /// `--reynolds` and `--dx` are parsed with the bad value named, and a 16-fold lower target raises
+    /// `--reynolds`, `--shifting`, `--kappa` and `--dx` are parsed with the bad value named, and a 16-fold lower target raises
     /// the viscosities 4-fold where the Reynolds bound sets them (M = 10, Ca = 0.1: μ_w from
     /// 8.944e-4 to 3.578e-3 Pa·s), Ca and M kept.
     #[test]
-    fn reynolds_shifting_and_dx_options_are_checked_and_a_lower_target_raises_the_viscosities() {
+    fn reynolds_shifting_kappa_and_dx_options_are_checked_and_a_lower_target_raises_the_viscosities()
+     {
         assert_eq!(parse_reynolds("0.25").unwrap(), 0.25);
         for bad in ["0", "-1", "nan", "1e3", "x"] {
             assert_eq!(
@@ -1301,8 +1344,30 @@ mod tests {
                 )
             );
         }
+        assert_eq!(parse_kappa("-9").unwrap(), -9.0);
+        for bad in ["1", "2.5", "nan", "-inf", "k"] {
+            assert_eq!(
+                parse_kappa(bad).unwrap_err().to_string(),
+                format!(
+                    "--kappa `{bad}`: expected a finite κ = s_nw/s below 1 (the fluids are miscible at κ ≥ 1)"
+                )
+            );
+        }
         let t = template();
         let mut tier = quick();
+        // The report names the κ a sweep ran with, and nothing when the template's is kept.
+        assert_eq!(template_label(&t, &tier), "`configs/drainage.toml`");
+        let mut tk = t.clone();
+        tk["interface"]
+            .as_table_mut()
+            .unwrap()
+            .insert("kappa".into(), toml::Value::Float(-4.0));
+        assert!(
+            template_label(&tk, &tier)
+                .starts_with("`configs/drainage.toml` with `[interface] kappa = -4` (`--kappa`"),
+            "{}",
+            template_label(&tk, &tier)
+        );
         let base = attempt_scenes(&t, &tier, 1.0, -1.0).unwrap();
         tier.reynolds /= 16.0;
         let low = attempt_scenes(&t, &tier, 1.0, -1.0).unwrap();
@@ -1341,7 +1406,7 @@ mod tests {
             .to_string();
         assert_eq!(
             e,
-            "unknown option `--fixed-fluid`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --plan, --merge a.csv,b.csv,…"
+            "unknown option `--fixed-fluid`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --kappa K, --plan, --merge a.csv,b.csv,…"
         );
     }
 

@@ -437,7 +437,7 @@ pub fn report(
         tier.name
     ));
     s.push_str(&format!(
-        "Template `{template}`; {} points; {}, raised where needed so that both fluids have an Ohnesorge number μ/√(ρσh) ≥ {} (the Re column gives what each point ran at); {}a point the density guard stopped is rerun, up to {} time(s): {} (Ca and M kept; the μ × column gives the viscosity factor and the shifting coefficient A of the run reported); {}, {:.0} s of run time summed over the points reported (failed attempts not counted).\n\n",
+        "Template {template}; {} points; {}, raised where needed so that both fluids have an Ohnesorge number μ/√(ρσh) ≥ {} (the Re column gives what each point ran at); {}a point the density guard stopped is rerun, up to {} time(s): {} (Ca and M kept; the μ × column gives the viscosity factor and the shifting coefficient A of the run reported); {}, {:.0} s of run time summed over the points reported (failed attempts not counted).\n\n",
         results.len(),
         if tier.fixed_fluids {
             format!(
