@@ -296,7 +296,7 @@ fn parse_shifting(s: &str) -> Result<f64> {
 fn template_label(template: &toml::Table, tier: &Tier) -> String {
     match get_f64(template, &["interface", "kappa"]) {
         Ok(k) => format!(
-            "`{}` with `[interface] kappa = {k}` (`--kappa`: s_nw = κ s, a weaker like-phase cohesion than the default 0.5 at the same σ; the uncorrected lattice-sum map)",
+            "`{}` with `[interface] kappa = {k}` (`--kappa`: s_nw = κ s, the like-phase cohesion s = σ/(2Λ(1 − κ)) at the same σ; the recorded σ correction applies only at κ = 0.5, the uncorrected lattice-sum map at any other)",
             tier.template
         ),
         Err(_) => format!("`{}`", tier.template),
@@ -405,6 +405,8 @@ pub fn run(args: &[String]) -> Result<()> {
         tier.shifting = parse_shifting(a)?;
     }
     let seed = whole_number(args, "--seed", 0, "a non-negative integer")?;
+    // `--kappa K`: the pair-wise forces' cohesion convention at every point, parsed once.
+    let kappa = arg_value(args, "--kappa").map(parse_kappa).transpose()?;
     // `--merge a.csv,b.csv,…`: the tables of sweeps already run, on the tier named.
     let merging = match args.iter().any(|a| a == "--merge") {
         false => None,
@@ -427,8 +429,8 @@ pub fn run(args: &[String]) -> Result<()> {
         .unwrap_or_else(|| {
             let mut suffix = seed.map_or(String::new(), |s| format!("_seed{s}"));
             // Another cohesion convention is another sweep: its own folder.
-            if let Some(k) = arg_value(args, "--kappa") {
-                suffix.push_str(&format!("_kappa{}", k.trim()));
+            if let Some(k) = kappa {
+                suffix.push_str(&format!("_kappa{k}"));
             }
             // A merge does not write over the sweep's own folder.
             let merged = if merging.is_some() { "_merged" } else { "" };
@@ -484,9 +486,7 @@ pub fn run(args: &[String]) -> Result<()> {
             .with_context(|| format!("--dx: {} has no [resolution]", template_path.display()))?
             .insert("dx".into(), toml::Value::Float(dx));
     }
-    // `--kappa K`: the pair-wise forces' cohesion convention at every point.
-    if let Some(k) = arg_value(args, "--kappa") {
-        let k = parse_kappa(k)?;
+    if let Some(k) = kappa {
         template
             .get_mut("interface")
             .and_then(|r| r.as_table_mut())
