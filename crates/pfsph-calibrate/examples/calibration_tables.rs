@@ -2,7 +2,7 @@
 //!
 //! `cargo run --release -p pfsph-calibrate --example calibration_tables -- SECTION`, with
 //! SECTION one of `lattice`, `laplace H K` (H = h/Δx, K = κ), `kappa K`, `kappa_scan`,
-//! `background`, `numerics_scan`, `measure [KERNEL]`, `viscosity`, `spurious K`, `pinning`. Every
+//! `background`, `numerics_scan`, `measure [KERNEL [K [θ,θ,…]]]`, `viscosity`, `spurious K`, `pinning`. Every
 //! number is computed here from the solver; nothing is stored. docs/calibration.md records
 //! the output.
 
@@ -110,15 +110,26 @@ fn main() {
         "measure" => {
             // Measure at σ = 0.01 N/m, θ = 90°, Δx = 10 µm; then verify the corrected map at
             // another σ, Δx and an angle outside the table. `measure wendland_c2` measures
-            // with that kernel instead of the quintic.
+            // with that kernel instead of the quintic; `measure quintic -4` at κ = −4.
             let inp = CalibrationInput {
                 kernel: std::env::args()
                     .nth(2)
                     .and_then(|k| KernelKind::from_name(&k))
                     .unwrap_or_default(),
-                ..input(4.0, 0.5)
+                ..input(4.0, arg(3, 0.5))
             };
-            let m = measure(&inp, &MeasureOptions::standard()).unwrap();
+            // A fourth argument replaces the sessile angles, e.g. `30,60,90,120`.
+            let mut opts = MeasureOptions::standard();
+            if let Some(list) = args.get(4) {
+                opts.thetas_deg = list.split(',').filter_map(|t| t.parse().ok()).collect();
+            }
+            let m = match measure(&inp, &opts) {
+                Ok(m) => m,
+                Err(e) => {
+                    eprintln!("measure failed: {e}");
+                    std::process::exit(1);
+                }
+            };
             println!(
                 "measure: sigma_measured/sigma = {:.4} (R^2 {:.5}, intercept {:.4} sigma/h), Ca_max {:.2e} growing {}",
                 m.sigma_ratio,

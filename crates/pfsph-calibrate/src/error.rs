@@ -56,6 +56,16 @@ pub enum CalibrateError {
     /// κ = s_nw/s must be below 1 for immiscibility.
     #[error("kappa = s_nw/s = {0} makes the fluids miscible: it must be finite and below 1")]
     Kappa(f64),
+    /// One sessile drop of a contact-angle measurement failed (its run or its fit).
+    #[error("sessile drop for theta_map = {theta_map_deg}° started at {start_deg}°: {source}")]
+    SessileDrop {
+        /// The map angle being measured (degrees).
+        theta_map_deg: f64,
+        /// The initial cap angle of the failed drop (degrees).
+        start_deg: f64,
+        /// Why it failed.
+        source: Box<CalibrateError>,
+    },
     /// A correction factor is not usable.
     #[error("correction {name} = {value} is not valid: {expected}")]
     Correction {

@@ -453,7 +453,13 @@ pub fn measure_contact_angle(
             theta_initial_deg: start,
             equivalent_radius_cells: opts.equivalent_radius_cells,
         };
-        out.push(run_sessile_drop(&spec, &opts.relax)?);
+        out.push(run_sessile_drop(&spec, &opts.relax).map_err(|e| {
+            CalibrateError::SessileDrop {
+                theta_map_deg,
+                start_deg: start,
+                source: Box::new(e),
+            }
+        })?);
     }
     let (lo, hi) = (&out[0], &out[1]);
     let window = |r: &SessileDropRun| {

@@ -54,3 +54,32 @@ fn sixty_degrees_from_both_sides() {
     // … and the midpoint of where they stopped is Young's angle within 5°.
     assert!((m.theta_deg - 60.0).abs() < 5.0, "{m:?}");
 }
+
+#[test]
+fn a_drop_that_leaves_the_wall_is_named_with_its_angles() {
+    // κ = −4 (s_nw = −4 s): at θ = 30° the non-wetting drop started as a 135° cap (45°
+    // through the wetting phase) leaves the wall, pushed off by its repulsion from the
+    // solid (s_ns = −3.67 s; the one started at 15° stays on it); the fit then has no
+    // contact line, and the error names the drop.
+    let input = pfsph_calibrate::CalibrationInput {
+        convention: pfsph_calibrate::Convention {
+            kappa: -4.0,
+            ..common::input(30.0, 4.0).convention
+        },
+        ..common::input(30.0, 4.0)
+    };
+    let cal = analytical(&input).unwrap();
+    let e = measure_contact_angle(
+        &sessile_params(&input),
+        &cal.strengths(),
+        30.0,
+        &SessileOptions::default(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.starts_with("sessile drop for theta_map = 30° started at 45°: contact angle fit failed")
+            && e.contains("does not meet the wall"),
+        "{e}"
+    );
+}
