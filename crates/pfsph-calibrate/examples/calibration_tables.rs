@@ -86,7 +86,15 @@ fn laplace(h_over_dx: f64, kappa: f64) {
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let arg = |i: usize, d: f64| args.get(i).and_then(|s| s.parse().ok()).unwrap_or(d);
+    // A numeric argument that is given but does not parse stops the run (a typo must not
+    // measure the default instead).
+    let arg = |i: usize, d: f64| match args.get(i) {
+        None => d,
+        Some(s) => s.parse().unwrap_or_else(|_| {
+            eprintln!("argument {i} `{s}` is not a number");
+            std::process::exit(2)
+        }),
+    };
     match args.get(1).map(String::as_str).unwrap_or("lattice") {
         "lattice" => {
             for dim in [Dim::Two, Dim::Three] {
@@ -112,16 +120,27 @@ fn main() {
             // another σ, Δx and an angle outside the table. `measure wendland_c2` measures
             // with that kernel instead of the quintic; `measure quintic -4` at κ = −4.
             let inp = CalibrationInput {
-                kernel: std::env::args()
-                    .nth(2)
-                    .and_then(|k| KernelKind::from_name(&k))
-                    .unwrap_or_default(),
+                kernel: match args.get(2) {
+                    None => KernelKind::default(),
+                    Some(k) => KernelKind::from_name(k).unwrap_or_else(|| {
+                        eprintln!("`{k}` is not a kernel");
+                        std::process::exit(2)
+                    }),
+                },
                 ..input(4.0, arg(3, 0.5))
             };
             // A fourth argument replaces the sessile angles, e.g. `30,60,90,120`.
             let mut opts = MeasureOptions::standard();
             if let Some(list) = args.get(4) {
-                opts.thetas_deg = list.split(',').filter_map(|t| t.parse().ok()).collect();
+                opts.thetas_deg = list
+                    .split(',')
+                    .map(|t| {
+                        t.parse().unwrap_or_else(|_| {
+                            eprintln!("sessile angle `{t}` in `{list}` is not a number");
+                            std::process::exit(2)
+                        })
+                    })
+                    .collect();
             }
             let m = match measure(&inp, &opts) {
                 Ok(m) => m,

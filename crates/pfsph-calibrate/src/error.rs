@@ -57,14 +57,16 @@ pub enum CalibrateError {
     #[error("kappa = s_nw/s = {0} makes the fluids miscible: it must be finite and below 1")]
     Kappa(f64),
     /// One sessile drop of a contact-angle measurement failed (its run or its fit).
-    #[error("sessile drop for theta_map = {theta_map_deg}° started at {start_deg}°: {source}")]
+    #[error("sessile drop for theta_map = {theta_map_deg}° started at {start_deg}°: {cause}")]
     SessileDrop {
         /// The map angle being measured (degrees).
         theta_map_deg: f64,
-        /// The initial cap angle of the failed drop (degrees).
+        /// The drop's starting contact angle, through the wetting phase (degrees; as
+        /// `SessileDropSpec::theta_initial_deg`, not the cap angle through the drop).
         start_deg: f64,
-        /// Why it failed.
-        source: Box<CalibrateError>,
+        /// Why it failed (in the message; not a `source()`, so that a chained print does
+        /// not repeat it).
+        cause: Box<CalibrateError>,
     },
     /// A correction factor is not usable.
     #[error("correction {name} = {value} is not valid: {expected}")]

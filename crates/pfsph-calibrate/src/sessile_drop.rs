@@ -457,7 +457,7 @@ pub fn measure_contact_angle(
             CalibrateError::SessileDrop {
                 theta_map_deg,
                 start_deg: start,
-                source: Box::new(e),
+                cause: Box::new(e),
             }
         })?);
     }

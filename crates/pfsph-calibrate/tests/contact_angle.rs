@@ -56,30 +56,26 @@ fn sixty_degrees_from_both_sides() {
 }
 
 #[test]
-fn a_drop_that_leaves_the_wall_is_named_with_its_angles() {
-    // κ = −4 (s_nw = −4 s): at θ = 30° the non-wetting drop started as a 135° cap (45°
-    // through the wetting phase) leaves the wall, pushed off by its repulsion from the
-    // solid (s_ns = −3.67 s; the one started at 15° stays on it); the fit then has no
-    // contact line, and the error names the drop.
-    let input = pfsph_calibrate::CalibrationInput {
-        convention: pfsph_calibrate::Convention {
-            kappa: -4.0,
-            ..common::input(30.0, 4.0).convention
-        },
-        ..common::input(30.0, 4.0)
-    };
+fn a_failed_sessile_drop_is_named_with_its_map_angle_and_start() {
+    // A relaxation window that starts at the last step is refused before the drop runs;
+    // the error says which drop of the measurement it was (θ_map = 30°, started 15° below).
+    let input = common::input(30.0, 4.0);
     let cal = analytical(&input).unwrap();
-    let e = measure_contact_angle(
-        &sessile_params(&input),
-        &cal.strengths(),
-        30.0,
-        &SessileOptions::default(),
-    )
-    .unwrap_err()
-    .to_string();
+    let opts = SessileOptions {
+        relax: RelaxOptions {
+            steps: 100,
+            average_from: 100,
+            sample_every: 10,
+        },
+        ..SessileOptions::default()
+    };
+    let e = measure_contact_angle(&sessile_params(&input), &cal.strengths(), 30.0, &opts)
+        .unwrap_err()
+        .to_string();
     assert!(
-        e.starts_with("sessile drop for theta_map = 30° started at 45°: contact angle fit failed")
-            && e.contains("does not meet the wall"),
+        e.starts_with(
+            "sessile drop for theta_map = 30° started at 15°: invalid measurement option `relax`"
+        ) && e.contains("average_from < steps"),
         "{e}"
     );
 }
