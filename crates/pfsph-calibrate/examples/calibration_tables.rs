@@ -84,16 +84,20 @@ fn laplace(h_over_dx: f64, kappa: f64) {
     );
 }
 
+/// Stop on a command-line argument that was given but cannot be used (a typo must not
+/// measure the default instead).
+fn bad_argument(message: String) -> ! {
+    eprintln!("{message}");
+    std::process::exit(2)
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    // A numeric argument that is given but does not parse stops the run (a typo must not
-    // measure the default instead).
     let arg = |i: usize, d: f64| match args.get(i) {
         None => d,
-        Some(s) => s.parse().unwrap_or_else(|_| {
-            eprintln!("argument {i} `{s}` is not a number");
-            std::process::exit(2)
-        }),
+        Some(s) => s
+            .parse()
+            .unwrap_or_else(|_| bad_argument(format!("argument {i} `{s}` is not a number"))),
     };
     match args.get(1).map(String::as_str).unwrap_or("lattice") {
         "lattice" => {
@@ -122,10 +126,8 @@ fn main() {
             let inp = CalibrationInput {
                 kernel: match args.get(2) {
                     None => KernelKind::default(),
-                    Some(k) => KernelKind::from_name(k).unwrap_or_else(|| {
-                        eprintln!("`{k}` is not a kernel");
-                        std::process::exit(2)
-                    }),
+                    Some(k) => KernelKind::from_name(k)
+                        .unwrap_or_else(|| bad_argument(format!("`{k}` is not a kernel"))),
                 },
                 ..input(4.0, arg(3, 0.5))
             };
@@ -136,8 +138,7 @@ fn main() {
                     .split(',')
                     .map(|t| {
                         t.parse().unwrap_or_else(|_| {
-                            eprintln!("sessile angle `{t}` in `{list}` is not a number");
-                            std::process::exit(2)
+                            bad_argument(format!("sessile angle `{t}` in `{list}` is not a number"))
                         })
                     })
                     .collect();
