@@ -860,7 +860,48 @@ fn point_scene(
         "name".into(),
         toml::Value::String(format!("drainage logM{log_m:+.1} logCa{log_ca:+.1}")),
     );
+    // The template's own description names its own Ca and M; this point's are its own.
+    t.insert(
+        "description".into(),
+        toml::Value::String(point_description(
+            log_m, log_ca, ca, m, mu_w, mu_n, v, reynolds,
+        )),
+    );
     Ok(toml::to_string(&t)?)
+}
+
+/// The `description` of one point's scene: its requested Ca and M, the viscosities and
+/// injection velocity they were met with, and the target Reynolds number.
+#[allow(clippy::too_many_arguments)]
+fn point_description(
+    log_m: f64,
+    log_ca: f64,
+    ca: f64,
+    m: f64,
+    mu_w: f64,
+    mu_n: f64,
+    v: f64,
+    reynolds: f64,
+) -> String {
+    format!(
+        "Drainage point of `cargo xtask validate` (log M = {log_m:+.1}, log Ca = {log_ca:+.1}): Ca = {ca:.4e}, M = {m:.4e}, viscosities {mu_w:.4e} Pa s (wetting) and {mu_n:.4e} Pa s (non-wetting), mean injection velocity {v:.4e} m/s, target Re on the throat {reynolds:.4}; medium, fluids and interface from the tier's template"
+    )
+}
+
+/// Whether two point scenes are the same run: equal text, or equal once parsed with the
+/// `description` set aside (it changes no physics; a sweep written before points carried
+/// their own description is still recognised, finished or resumable).
+fn same_scene(a: &str, b: &str) -> bool {
+    if a == b {
+        return true;
+    }
+    let strip = |s: &str| {
+        s.parse::<toml::Table>().ok().map(|mut t| {
+            t.remove("description");
+            t
+        })
+    };
+    matches!((strip(a), strip(b)), (Some(x), Some(y)) if x == y)
 }
 
 /// File in a point's folder holding the stepping wall time (s) of the invocations before the
@@ -901,7 +942,7 @@ fn point_state(dir: &Path, attempts: &[Attempt]) -> PointState {
     let Ok(scene) = std::fs::read_to_string(dir.join("scene.toml")) else {
         return PointState::Fresh;
     };
-    let Some(k) = attempts.iter().position(|a| a.scene == scene) else {
+    let Some(k) = attempts.iter().position(|a| same_scene(&a.scene, &scene)) else {
         return PointState::Fresh;
     };
     let status = run_dir.join("summary.json").is_file().then(|| {
@@ -1411,6 +1452,48 @@ mod tests {
     }
 
     #[test]
+    fn each_point_scene_describes_its_own_capillary_number_and_viscosity_ratio() {
+        let t = template();
+        let template_text = t["description"].as_str().unwrap().to_string();
+        let attempts = attempt_scenes(&t, &quick(), 1.0, -2.5).unwrap();
+        let scene: toml::Table = toml::from_str(&attempts[0].scene).unwrap();
+        let d = scene["description"].as_str().unwrap();
+        assert_ne!(d, template_text);
+        assert!(
+            d.contains("log M = +1.0, log Ca = -2.5): Ca = 3.1623e-3, M = 1.0000e1"),
+            "{d}"
+        );
+        // The viscosities it names are the scene's: μ_w, and μ_n = M μ_w.
+        let (mu_w, m, _) = viscosity_of(&attempts[0].scene);
+        assert!(d.contains(&format!("{mu_w:.4e} Pa s (wetting)")), "{d}");
+        assert!(
+            d.contains(&format!("{:.4e} Pa s (non-wetting)", m * mu_w)),
+            "{d}"
+        );
+        // The retry with doubled viscosities (the default ladder: ×1, ×2, ×4) names them.
+        let (mu_w2, ..) = viscosity_of(&attempts[1].scene);
+        let d2 = toml::from_str::<toml::Table>(&attempts[1].scene).unwrap()["description"]
+            .as_str()
+            .unwrap()
+            .to_string();
+        assert!(d2.contains(&format!("{mu_w2:.4e} Pa s (wetting)")), "{d2}");
+        assert!((mu_w2 / mu_w - 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_scene_that_differs_only_in_its_description_is_the_same_run() {
+        assert!(same_scene("a = 1\n", "a = 1\n"));
+        assert!(same_scene("description = \"old\"\na = 1\n", "a = 1\n"));
+        assert!(same_scene(
+            "description = \"Ca = 1e-2\"\na = 1\n",
+            "a = 1\ndescription = \"Ca = 1e-3\"\n"
+        ));
+        assert!(!same_scene("description = \"x\"\na = 1\n", "a = 2\n"));
+        // Text that is not TOML matches only itself.
+        assert!(!same_scene("a = ", "a = 1\n"));
+    }
+
+    #[test]
     fn the_workers_take_the_most_expensive_point_first() {
         let points = [("a", 3.0), ("b", 10.0), ("c", 1.0), ("d", 5.0)];
         let mut q = pop_order(&points, |p| p.1);
@@ -1463,6 +1546,12 @@ mod tests {
         assert_eq!(point_state(&dir, &attempts), PointState::Fresh);
         summary("completed", 3.0);
         assert_eq!(point_state(&dir, &attempts), PointState::Done);
+        // A sweep written with another description (older points carried the template's)
+        // is still that point; another key is another run.
+        std::fs::write(dir.join("scene.toml"), "description = \"old\"\na = 2\n").unwrap();
+        assert_eq!(point_state(&dir, &attempts), PointState::Done);
+        std::fs::write(dir.join("scene.toml"), "description = \"old\"\na = 4\n").unwrap();
+        assert_eq!(point_state(&dir, &attempts), PointState::Fresh);
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
