@@ -864,14 +864,22 @@ fn point_scene(
     t.insert(
         "description".into(),
         toml::Value::String(point_description(
-            log_m, log_ca, ca, m, mu_w, mu_n, v, reynolds,
+            log_m,
+            log_ca,
+            ca,
+            m,
+            mu_w,
+            mu_n,
+            v,
+            rho * v * throat / mu_w.min(mu_n),
         )),
     );
     Ok(toml::to_string(&t)?)
 }
 
 /// The `description` of one point's scene: its requested Ca and M, the viscosities and
-/// injection velocity they were met with, and the target Reynolds number.
+/// injection velocity they were met with, and the Reynolds number ρ v w/μ_min they give on
+/// the throat w (the target's, or lower where the Ohnesorge floor raised the viscosities).
 #[allow(clippy::too_many_arguments)]
 fn point_description(
     log_m: f64,
@@ -884,7 +892,7 @@ fn point_description(
     reynolds: f64,
 ) -> String {
     format!(
-        "Drainage point of `cargo xtask validate` (log M = {log_m:+.1}, log Ca = {log_ca:+.1}): Ca = {ca:.4e}, M = {m:.4e}, viscosities {mu_w:.4e} Pa s (wetting) and {mu_n:.4e} Pa s (non-wetting), mean injection velocity {v:.4e} m/s, target Re on the throat {reynolds:.4}; medium, fluids and interface from the tier's template"
+        "Drainage point of `cargo xtask validate` (log M = {log_m:+.1}, log Ca = {log_ca:+.1}): Ca = {ca:.4e}, M = {m:.4e}, viscosities {mu_w:.4e} Pa s (wetting) and {mu_n:.4e} Pa s (non-wetting), mean pore velocity {v:.4e} m/s, Re on the throat {reynolds:.4}; medium, fluids and interface from the tier's template"
     )
 }
 
@@ -1469,6 +1477,24 @@ mod tests {
         assert!(
             d.contains(&format!("{:.4e} Pa s (non-wetting)", m * mu_w)),
             "{d}"
+        );
+        // Its Re is ρ v w/μ_min of the scene's own numbers: v = Ca σ/μ_n.
+        let number_after = |key: &str| -> f64 {
+            let rest = &d[d.find(key).unwrap() + key.len()..];
+            rest.split([' ', ',', ';']).next().unwrap().parse().unwrap()
+        };
+        let sigma = scene["interface"]["sigma"].as_float().unwrap();
+        let throat = scene["geometry"]["medium"]["throat"].as_float().unwrap();
+        let rho = scene["fluid"][0]["density"].as_float().unwrap();
+        let v = 10f64.powf(-2.5) * sigma / (m * mu_w);
+        assert!(
+            (number_after("mean pore velocity ") / v - 1.0).abs() < 1e-4,
+            "{d}"
+        );
+        let re = rho * v * throat / mu_w;
+        assert!(
+            (number_after("Re on the throat ") / re - 1.0).abs() < 1e-3,
+            "{d} vs {re}"
         );
         // The retry with doubled viscosities (the default ladder: ×1, ×2, ×4) names them.
         let (mu_w2, ..) = viscosity_of(&attempts[1].scene);
