@@ -101,7 +101,8 @@ def self_test():
         xs = np.arange(0.0, 700e-6, dx)
         ys = np.arange(200e-6, 280e-6, dx)
         X, Y = np.meshgrid(xs, ys, indexing="ij")
-        pos = np.stack([X.ravel(), Y.ravel()], axis=1)
+        lattice = np.stack([X.ravel(), Y.ravel()], axis=1)
+        pos = lattice.copy()
         kind = np.zeros(len(pos), dtype=np.uint8)
         kind[pos[:, 0] >= 650e-6] = 1  # a solid block from x = 650 um
         # One pair in the post-face window: a particle moved to 0.2 dx from its neighbour.
@@ -111,7 +112,7 @@ def self_test():
             for k, t in enumerate([0.0, 1.0e-3]):
                 g = f.create_group(f"step_{k:08d}")
                 g.attrs["time"] = t
-                g.create_dataset("position", data=pos if k else np.stack([X.ravel(), Y.ravel()], 1))
+                g.create_dataset("position", data=pos if k else lattice)
                 g.create_dataset("kind", data=kind)
         rows = {(round(t * 1e3, 3), name): (n, nf, ns) for t, name, n, nf, ns in
                 spacing(tmp, [0.0, 1.0e-3])}
