@@ -12,7 +12,8 @@
 //! and one whose run was interrupted (Ctrl-C, a signal, the process killed) continues from
 //! its checkpoint with `pfsph run --resume`, bit for bit the run it would have been, so an
 //! interrupted sweep resumes without redoing any point's finished steps but those since the
-//! last checkpoint. The results go to `<out>`: `phase_diagram.{png,svg,csv,json}`,
+//! last checkpoint. Every 5 minutes each running point prints a progress line
+//! (`validate/progress.rs`). The results go to `<out>`: `phase_diagram.{png,svg,csv,json}`,
 //! `saturation_profiles.png`, `patterns.png`, `report.md` and `baselines.csv` (the
 //! statistical models grown on the same medium, which the report's fractal dimensions are
 //! compared with; `validate/baselines.rs`).
@@ -52,6 +53,7 @@ mod baselines;
 mod merge;
 mod plan;
 mod plots;
+mod progress;
 
 /// A sweep tier.
 #[derive(Debug, Clone)]
@@ -617,10 +619,11 @@ pub fn run(args: &[String]) -> Result<()> {
                     .lock()
                     .map_err(|_| anyhow::anyhow!("queue poisoned"))?
                     .pop();
-                let Some((name, _, _, attempts, ..)) = next else {
+                let Some((name, _, _, attempts, plan)) = next else {
                     return Ok(());
                 };
-                if let Err(e) = run_point(&pfsph, &out, &name, &attempts, threads_per_job) {
+                let bound = plan.as_ref().ok().map(|p| p.time);
+                if let Err(e) = run_point(&pfsph, &out, &name, &attempts, threads_per_job, bound) {
                     // No further point: the sweep stops once the running ones end.
                     if let Ok(mut q) = queue.lock() {
                         q.clear();
@@ -994,13 +997,16 @@ fn read_earlier_wall(dir: &Path) -> f64 {
 /// the next attempt's. A failed attempt's folder is kept as
 /// `run_failed_mu<factor>[_shift<A>]`. A point whose `scene.toml` is one of the attempts' and
 /// whose run completed is skipped; one whose run was interrupted continues from its
-/// checkpoint, bit for bit the run it would have been ([`point_state`]).
+/// checkpoint, bit for bit the run it would have been ([`point_state`]). While it runs, a
+/// progress line every [`progress::EVERY`], with `time_bound` (the `--plan` bound on its
+/// simulated time, s) for how much wall time is left at most.
 fn run_point(
     pfsph: &Path,
     out: &Path,
     name: &str,
     attempts: &[Attempt],
     threads: usize,
+    time_bound: Option<f64>,
 ) -> Result<()> {
     let dir = out.join("points").join(name);
     std::fs::create_dir_all(&dir)?;
@@ -1057,10 +1063,21 @@ fn run_point(
             cmd.arg(&scene_path).arg("--out").arg(&run_dir);
         }
         let t0 = Instant::now();
-        let status = cmd
+        let mut child = cmd
             .arg("--quiet")
-            .status()
+            .spawn()
             .with_context(|| format!("running {}", pfsph.display()))?;
+        let mut watch = progress::Watch::new(name, &run_dir, time_bound, resuming);
+        let status = loop {
+            if let Some(status) = child
+                .try_wait()
+                .with_context(|| format!("waiting for {}", pfsph.display()))?
+            {
+                break status;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(250));
+            watch.tick();
+        };
         if status.code() == Some(INTERRUPTED_EXIT) {
             // The run wrote its checkpoint; the sweep takes no further point.
             bail!(
