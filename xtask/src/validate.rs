@@ -633,9 +633,20 @@ pub fn run(args: &[String]) -> Result<()> {
             }
         }));
     }
+    // Every worker is joined before an error is returned: a failed point empties the queue,
+    // and the others' running points end (or are interrupted) under the sweep, not orphaned.
+    let mut first_error = None;
     for h in handles {
-        h.join()
-            .map_err(|_| anyhow::anyhow!("a worker panicked"))??;
+        let r = h
+            .join()
+            .map_err(|_| anyhow::anyhow!("a worker panicked"))
+            .and_then(|r| r);
+        if let Err(e) = r {
+            first_error.get_or_insert(e);
+        }
+    }
+    if let Some(e) = first_error {
+        return Err(e);
     }
     let sweep_seconds = started.elapsed().as_secs_f64();
 
@@ -1067,13 +1078,20 @@ fn run_point(
             .arg("--quiet")
             .spawn()
             .with_context(|| format!("running {}", pfsph.display()))?;
-        let mut watch = progress::Watch::new(name, &run_dir, time_bound, resuming);
+        // The bound scales with the viscosity factor: at the same Ca the invader is that
+        // much slower.
+        let bound = time_bound.map(|b| b * attempt.viscosity / attempts[0].viscosity);
+        let mut watch = progress::Watch::new(name, &run_dir, bound, resuming);
         let status = loop {
-            if let Some(status) = child
-                .try_wait()
-                .with_context(|| format!("waiting for {}", pfsph.display()))?
-            {
-                break status;
+            match child.try_wait() {
+                Ok(Some(status)) => break status,
+                Ok(None) => {}
+                // Polling failed: wait for the run to end instead, never leaving it orphaned.
+                Err(_) => {
+                    break child
+                        .wait()
+                        .with_context(|| format!("waiting for {}", pfsph.display()))?;
+                }
             }
             std::thread::sleep(std::time::Duration::from_millis(250));
             watch.tick();

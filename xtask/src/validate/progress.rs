@@ -5,13 +5,15 @@
 //! prints one line per running point, read from the tails of the files the run is writing:
 //! the simulated time, step and stepping rate from `series.csv`, and the pore-space
 //! saturation, injected pore volumes and leading front of the latest analysis row of
-//! `drainage.csv` (one row every 1/40 of the scene's `time.end`, so it lags the step); with
-//! the point's `--plan` bound on its simulated time, how much wall time at most is left at
-//! the rate since the last line (the run stops at 1.1 times its breakthrough, which the
-//! bound takes at a compact front: breakthrough comes before it). It only reads; a line that cannot be read yet (a file not written, a row half written) is
-//! skipped, never an error.
+//! `drainage.csv` (one row every 1/40 of the scene's `time.end`, so it lags the step).
+//! With the point's `--plan` bound on its simulated time it also says how much wall time
+//! is left at most at the rate since the last line (the run stops at 1.1 times its
+//! breakthrough, which the bound takes at a compact front, so breakthrough comes before
+//! it; the rate may change). It only reads: a line that cannot be read yet (a file not
+//! written, a row half written) is skipped, never an error, and one that cannot be
+//! printed is dropped.
 
-use std::io::{BufRead, Read, Seek, SeekFrom};
+use std::io::{BufRead, Read, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -144,19 +146,15 @@ pub struct Watch {
 
 impl Watch {
     /// A watch of point `name` whose run writes into `run_dir`, with the `--plan` bound on
-    /// its simulated time (s), if it has one, started as the run starts: from t = 0, or,
-    /// `resuming`, from the last row the interrupted run wrote (its checkpoint's state), so
-    /// that the first line has a rate too.
+    /// its simulated time (s), if it has one, started as the run starts: from t = 0, so
+    /// that the first line has a rate too, or, `resuming`, with no rate until the second
+    /// line (the files may hold rows past the checkpoint, which the resumed run drops).
     pub fn new(name: &str, run_dir: &Path, bound: Option<f64>, resuming: bool) -> Self {
-        let start = if resuming {
-            snapshot(run_dir)
-        } else {
-            Some(Snapshot {
-                time: 0.0,
-                step: 0.0,
-                analysis: None,
-            })
-        };
+        let start = (!resuming).then_some(Snapshot {
+            time: 0.0,
+            step: 0.0,
+            analysis: None,
+        });
         let now = Instant::now();
         Self {
             name: name.to_string(),
@@ -181,7 +179,12 @@ impl Watch {
             .previous
             .as_ref()
             .and_then(|(p, t)| rate_between(p, &now, at.duration_since(*t).as_secs_f64()));
-        eprintln!("{}", line(&self.name, &now, self.bound, rate));
+        // A progress line that cannot be written (stderr closed) is dropped, not a panic.
+        let _ = writeln!(
+            std::io::stderr().lock(),
+            "{}",
+            line(&self.name, &now, self.bound, rate)
+        );
         self.previous = Some((now, at));
     }
 }
