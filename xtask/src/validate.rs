@@ -12,8 +12,9 @@
 //! and one whose run was interrupted (Ctrl-C, a signal, the process killed) continues from
 //! its checkpoint with `pfsph run --resume`, bit for bit the run it would have been, so an
 //! interrupted sweep resumes without redoing any point's finished steps but those since the
-//! last checkpoint. Every 5 minutes each running point prints a progress line
-//! (`validate/progress.rs`). The results go to `<out>`: `phase_diagram.{png,svg,csv,json}`,
+//! last checkpoint. A SIGINT or SIGTERM sent to the sweep alone is passed on to its running
+//! points, which checkpoint, and no new point starts (`validate/interrupt.rs`). Every 5
+//! minutes each running point prints a progress line (`validate/progress.rs`). The results go to `<out>`: `phase_diagram.{png,svg,csv,json}`,
 //! `saturation_profiles.png`, `patterns.png`, `report.md` and `baselines.csv` (the
 //! statistical models grown on the same medium, which the report's fractal dimensions are
 //! compared with; `validate/baselines.rs`).
@@ -50,6 +51,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 mod baselines;
+mod interrupt;
 mod merge;
 mod plan;
 mod plots;
@@ -605,6 +607,7 @@ pub fn run(args: &[String]) -> Result<()> {
         out.display()
     );
     let queue = Arc::new(Mutex::new(pop_order(&points, cost)));
+    let stop = interrupt::Interrupt::arm()?;
     let threads_per_job =
         (std::thread::available_parallelism().map_or(2, |n| n.get()) / jobs).max(1);
     let started = Instant::now();
@@ -613,8 +616,12 @@ pub fn run(args: &[String]) -> Result<()> {
         let queue = Arc::clone(&queue);
         let out = out.clone();
         let pfsph = pfsph.clone();
+        let stop = stop.clone();
         handles.push(std::thread::spawn(move || -> Result<()> {
             loop {
+                if stop.requested() {
+                    return Ok(());
+                }
                 let next = queue
                     .lock()
                     .map_err(|_| anyhow::anyhow!("queue poisoned"))?
@@ -623,7 +630,15 @@ pub fn run(args: &[String]) -> Result<()> {
                     return Ok(());
                 };
                 let bound = plan.as_ref().ok().map(|p| p.time);
-                if let Err(e) = run_point(&pfsph, &out, &name, &attempts, threads_per_job, bound) {
+                if let Err(e) = run_point(
+                    &pfsph,
+                    &out,
+                    &name,
+                    &attempts,
+                    threads_per_job,
+                    bound,
+                    &stop,
+                ) {
                     // No further point: the sweep stops once the running ones end.
                     if let Ok(mut q) = queue.lock() {
                         q.clear();
@@ -645,8 +660,14 @@ pub fn run(args: &[String]) -> Result<()> {
             first_error.get_or_insert(e);
         }
     }
+    let interrupted = stop.requested();
+    // The runs have ended: a signal now ends the process at once.
+    stop.disarm();
     if let Some(e) = first_error {
         return Err(e);
+    }
+    if interrupted {
+        bail!("interrupted before every point had run; run the same command again to continue");
     }
     let sweep_seconds = started.elapsed().as_secs_f64();
 
@@ -1010,7 +1031,9 @@ fn read_earlier_wall(dir: &Path) -> f64 {
 /// whose run completed is skipped; one whose run was interrupted continues from its
 /// checkpoint, bit for bit the run it would have been ([`point_state`]). While it runs, a
 /// progress line every [`progress::EVERY`], with `time_bound` (the `--plan` bound on its
-/// simulated time, s) for how much wall time is left at most.
+/// simulated time, s) for how much wall time is left at most. A signal to the sweep
+/// (`stop`) is forwarded to the run, which checkpoints ([`interrupt`]).
+#[allow(clippy::too_many_arguments)]
 fn run_point(
     pfsph: &Path,
     out: &Path,
@@ -1018,6 +1041,7 @@ fn run_point(
     attempts: &[Attempt],
     threads: usize,
     time_bound: Option<f64>,
+    stop: &interrupt::Interrupt,
 ) -> Result<()> {
     let dir = out.join("points").join(name);
     std::fs::create_dir_all(&dir)?;
@@ -1082,7 +1106,13 @@ fn run_point(
         // much slower.
         let bound = time_bound.map(|b| b * attempt.viscosity / attempts[0].viscosity);
         let mut watch = progress::Watch::new(name, &run_dir, bound, resuming);
+        let mut forwarded = false;
         let status = loop {
+            if stop.requested() && !forwarded {
+                // The run checkpoints and exits with INTERRUPTED_EXIT (handled below).
+                interrupt::forward(&mut child);
+                forwarded = true;
+            }
             match child.try_wait() {
                 Ok(Some(status)) => break status,
                 Ok(None) => {}
