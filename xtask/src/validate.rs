@@ -13,7 +13,8 @@
 //! its checkpoint with `pfsph run --resume`, bit for bit the run it would have been, so an
 //! interrupted sweep resumes without redoing any point's finished steps but those since the
 //! last checkpoint. A SIGINT or SIGTERM sent to the sweep alone is passed on to its running
-//! points, which checkpoint, and no new point starts (`validate/interrupt.rs`). Every 5
+//! points, which checkpoint, and no new point starts; a point's folder is locked while a sweep
+//! runs it (`validate/interrupt.rs`). Every 5
 //! minutes each running point prints a progress line (`validate/progress.rs`). The results go to `<out>`: `phase_diagram.{png,svg,csv,json}`,
 //! `saturation_profiles.png`, `patterns.png`, `report.md` and `baselines.csv` (the
 //! statistical models grown on the same medium, which the report's fractal dimensions are
@@ -1045,6 +1046,7 @@ fn run_point(
 ) -> Result<()> {
     let dir = out.join("points").join(name);
     std::fs::create_dir_all(&dir)?;
+    let _lock = interrupt::PointLock::acquire(&dir, name)?;
     let scene_path = dir.join("scene.toml");
     let run_dir = dir.join("run");
     let (first, mut resume) = match point_state(&dir, attempts) {

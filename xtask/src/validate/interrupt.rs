@@ -10,8 +10,14 @@
 //! running point ([`forward`]), starts no new one, and ends once they have checkpointed,
 //! saying how to continue. A second signal, or one after the sweep's runs have ended
 //! ([`Interrupt::disarm`]), ends the process at once, as without the handler.
+//!
+//! A point's folder is also locked while a sweep runs it ([`PointLock`]): a second sweep
+//! over the same folder (a rerun while the first is still going) stops with an error naming
+//! the process instead of resuming a run that is still writing.
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
+use std::io::Write;
+use std::path::{Path, PathBuf};
 use std::process::Child;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -76,6 +82,86 @@ pub fn forward(child: &mut Child) {
     }
 }
 
+/// Name of a point folder's lock file, which holds the running sweep's process id.
+pub const LOCK: &str = "running.pid";
+
+/// The lock on a point folder, held while a sweep runs the point; removed when dropped.
+#[derive(Debug)]
+pub struct PointLock {
+    path: PathBuf,
+}
+
+impl PointLock {
+    /// Lock point `name`'s folder `dir`. A lock left by a process that is no longer running
+    /// (a sweep killed with SIGKILL, a machine restart) is taken over; one held by a running
+    /// process is an error that names it.
+    pub fn acquire(dir: &Path, name: &str) -> Result<Self> {
+        let path = dir.join(LOCK);
+        for _ in 0..2 {
+            match std::fs::OpenOptions::new()
+                .write(true)
+                .create_new(true)
+                .open(&path)
+            {
+                Ok(mut f) => {
+                    writeln!(f, "{}", std::process::id())
+                        .with_context(|| format!("writing {}", path.display()))?;
+                    return Ok(Self { path });
+                }
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                    let holder = std::fs::read_to_string(&path)
+                        .ok()
+                        .and_then(|t| t.trim().parse::<u32>().ok());
+                    if let Some(pid) = holder.filter(|p| is_running(*p)) {
+                        bail!(
+                            "{name}: another sweep (process {pid}) is running this point: its lock is {}; wait for it to end or stop it (kill -TERM {pid}: its runs checkpoint), then run this command again (if process {pid} is not a sweep, remove the lock)",
+                            path.display()
+                        );
+                    }
+                    // Stale (or unreadable, from a crash mid-write): taken over.
+                    std::fs::remove_file(&path)
+                        .with_context(|| format!("removing the stale lock {}", path.display()))?;
+                }
+                Err(e) => {
+                    return Err(e).with_context(|| format!("creating the lock {}", path.display()));
+                }
+            }
+        }
+        bail!(
+            "{name}: could not lock the point: {} keeps reappearing (another sweep starting at the same time?)",
+            path.display()
+        )
+    }
+}
+
+impl Drop for PointLock {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.path);
+    }
+}
+
+/// Whether process `pid` is running (on Unix, kill(pid, 0); elsewhere assumed not, so a
+/// lock is only advisory there).
+fn is_running(pid: u32) -> bool {
+    #[cfg(unix)]
+    {
+        let Ok(p) = libc::pid_t::try_from(pid) else {
+            return false;
+        };
+        if p <= 0 {
+            return false;
+        }
+        // SAFETY: kill(2) with signal 0 sends nothing; it only checks that the process exists.
+        let r = unsafe { libc::kill(p, 0) };
+        r == 0 || std::io::Error::last_os_error().raw_os_error() == Some(libc::EPERM)
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = pid;
+        false
+    }
+}
+
 #[cfg(all(test, unix))]
 mod tests {
     use super::*;
@@ -101,5 +187,49 @@ mod tests {
         assert_eq!(line.trim(), "ready");
         forward(&mut child);
         assert_eq!(child.wait().unwrap().code(), Some(130));
+    }
+
+    fn dir(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("pfsph_lock_{name}_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    #[test]
+    fn a_point_held_by_a_running_sweep_is_refused_and_a_stale_lock_taken_over() {
+        let d = dir("held");
+        let lock = PointLock::acquire(&d, "logM+2.0_logCa-2.5").unwrap();
+        let pid = std::process::id();
+        assert_eq!(
+            std::fs::read_to_string(d.join(LOCK)).unwrap().trim(),
+            pid.to_string()
+        );
+        // This process is running, so a second lock on the folder is refused.
+        let e = PointLock::acquire(&d, "logM+2.0_logCa-2.5").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "logM+2.0_logCa-2.5: another sweep (process {pid}) is running this point: its lock is {}; wait for it to end or stop it (kill -TERM {pid}: its runs checkpoint), then run this command again (if process {pid} is not a sweep, remove the lock)",
+                d.join(LOCK).display()
+            )
+        );
+        drop(lock);
+        assert!(!d.join(LOCK).exists());
+        // A lock left by a process that has ended is taken over.
+        let mut ended = Command::new("true").spawn().unwrap();
+        let dead = ended.id();
+        ended.wait().unwrap();
+        std::fs::write(d.join(LOCK), format!("{dead}\n")).unwrap();
+        let lock = PointLock::acquire(&d, "p").unwrap();
+        assert_eq!(
+            std::fs::read_to_string(d.join(LOCK)).unwrap().trim(),
+            pid.to_string()
+        );
+        drop(lock);
+        // So is one that holds no process id (a crash while it was written).
+        std::fs::write(d.join(LOCK), "").unwrap();
+        drop(PointLock::acquire(&d, "p").unwrap());
+        std::fs::remove_dir_all(&d).unwrap();
     }
 }
