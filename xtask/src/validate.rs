@@ -14,8 +14,8 @@
 //! interrupted sweep resumes without redoing any point's finished steps but those since the
 //! last checkpoint. A SIGINT or SIGTERM sent to the sweep alone is passed on to its running
 //! points, which checkpoint, and no new point starts; a point's folder is locked while a sweep
-//! runs it (`validate/interrupt.rs`). Every 5
-//! minutes each running point prints a progress line (`validate/progress.rs`). The results go to `<out>`: `phase_diagram.{png,svg,csv,json}`,
+//! runs it (`validate/interrupt.rs`). Every 5 minutes each running point prints a progress
+//! line (`validate/progress.rs`). The results go to `<out>`: `phase_diagram.{png,svg,csv,json}`,
 //! `saturation_profiles.png`, `patterns.png`, `report.md` and `baselines.csv` (the
 //! statistical models grown on the same medium, which the report's fractal dimensions are
 //! compared with; `validate/baselines.rs`).
@@ -52,6 +52,15 @@ use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 mod baselines;
+
+/// An empty scratch folder for a test, `pfsph_<tag>_<pid>` under the system's temp folder.
+#[cfg(test)]
+pub(crate) fn test_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("pfsph_{tag}_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
 mod interrupt;
 mod merge;
 mod plan;

@@ -165,6 +165,7 @@ fn is_running(pid: u32) -> bool {
 #[cfg(all(test, unix))]
 mod tests {
     use super::*;
+    use crate::validate::test_dir;
     use std::io::{BufRead, BufReader};
     use std::process::{Command, Stdio};
 
@@ -189,16 +190,9 @@ mod tests {
         assert_eq!(child.wait().unwrap().code(), Some(130));
     }
 
-    fn dir(name: &str) -> PathBuf {
-        let d = std::env::temp_dir().join(format!("pfsph_lock_{name}_{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
-        std::fs::create_dir_all(&d).unwrap();
-        d
-    }
-
     #[test]
     fn a_point_held_by_a_running_sweep_is_refused_and_a_stale_lock_taken_over() {
-        let d = dir("held");
+        let d = test_dir("lock_held");
         let lock = PointLock::acquire(&d, "logM+2.0_logCa-2.5").unwrap();
         let pid = std::process::id();
         assert_eq!(

@@ -258,10 +258,7 @@ mod tests {
     use super::*;
 
     fn dir(tag: &str) -> PathBuf {
-        let d = std::env::temp_dir().join(format!("pfsph-merge-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
-        std::fs::create_dir_all(&d).unwrap();
-        d
+        crate::validate::test_dir(&format!("merge_{tag}"))
     }
 
     /// Two tables `a.csv` and `b.csv` written by the sweep, in a folder of their own.

@@ -192,22 +192,16 @@ impl Watch {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::validate::test_dir;
 
     const SERIES: &str = "time [s],step [1],dt [s],saturation_phase1 [1]\n\
         0.001,100,1e-7,0.01\n0.0125,181200,1.1e-7,0.04\n";
     const DRAINAGE: &str = "time [s],saturation [1],swept_saturation [1],front_mean [m],front_leading [m],front_width [m],fractal_dimension [1],trapped_fraction [1],fingers [1],injected_pore_volumes [1]\n\
         0.0154,0.0412,0.6,5e-5,1.2e-4,3e-5,1.8,0.01,3,0.0607\n";
 
-    fn dir(name: &str) -> PathBuf {
-        let d = std::env::temp_dir().join(format!("pfsph_progress_{name}_{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
-        std::fs::create_dir_all(&d).unwrap();
-        d
-    }
-
     #[test]
     fn reads_the_last_complete_rows_of_both_files() {
-        let d = dir("both");
+        let d = test_dir("progress_both");
         // The series' last row is half written: the complete one before it is read.
         std::fs::write(d.join("series.csv"), format!("{SERIES}0.013,18")).unwrap();
         std::fs::write(d.join("drainage.csv"), DRAINAGE).unwrap();
@@ -232,7 +226,7 @@ mod tests {
 
     #[test]
     fn a_run_without_rows_gives_no_line_and_a_header_only_analysis_is_left_out() {
-        let d = dir("empty");
+        let d = test_dir("progress_empty");
         assert_eq!(snapshot(&d), None);
         std::fs::write(d.join("series.csv"), "time [s],step [1]\n").unwrap();
         assert_eq!(snapshot(&d), None);
@@ -271,7 +265,7 @@ mod tests {
 
     #[test]
     fn a_long_file_is_read_from_its_tail() {
-        let d = dir("long");
+        let d = test_dir("progress_long");
         let mut text = String::from("time [s],step [1]\n");
         for k in 0..5000 {
             text += &format!("{:.6},{k}\n", k as f64 * 1e-6);
