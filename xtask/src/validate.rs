@@ -779,14 +779,8 @@ fn merge_tables(
         );
     }
     let mut tier = tier.clone();
-    let union = |grid: &[f64], values: Vec<f64>| {
-        let mut v: Vec<f64> = grid.iter().copied().chain(values).collect();
-        v.sort_by(f64::total_cmp);
-        v.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
-        v
-    };
-    tier.log_m = union(&tier.log_m, merged.iter().map(|(p, _)| p.log_m).collect());
-    tier.log_ca = union(&tier.log_ca, merged.iter().map(|(p, _)| p.log_ca).collect());
+    tier.log_m = plots::axis_union(&tier.log_m, merged.iter().map(|(p, _)| p.log_m));
+    tier.log_ca = plots::axis_union(&tier.log_ca, merged.iter().map(|(p, _)| p.log_ca));
     let tier = &tier;
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     // The statistical models on the tier's medium, grown from the scene of the first point

@@ -563,4 +563,48 @@ mod tests {
         }
         assert!(tables >= 20, "{tables} tables under {}", figures.display());
     }
+
+    /// Each grid the README summarises a recorded sweep with, the lines between
+    /// `<!-- grid <table> <template> -->` and `<!-- /grid -->`, is the report's grid of that
+    /// table (`plots::grid_section` on the template's tier): a README number that drifts
+    /// from its record, or a record rerun without the README, fails here.
+    #[test]
+    fn readme_grids_are_the_recorded_tables() {
+        let root = crate::root();
+        let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+        let mut grids = 0;
+        let mut rest = readme.as_str();
+        while let Some(start) = rest.find("<!-- grid ") {
+            let after = &rest[start + "<!-- grid ".len()..];
+            let close = after.find("-->").expect("unclosed grid marker");
+            let words: Vec<&str> = after[..close].split_whitespace().collect();
+            assert_eq!(words.len(), 2, "grid marker {:?}", &after[..close]);
+            let body_start = close + 3;
+            let end = after[body_start..]
+                .find("<!-- /grid -->")
+                .expect("grid without <!-- /grid -->");
+            let body = after[body_start..body_start + end].trim();
+            let points = read_csv(&root.join(words[0])).unwrap();
+            let template: toml::Table =
+                toml::from_str(&std::fs::read_to_string(root.join(words[1])).unwrap()).unwrap();
+            let tier = if words[1] == super::super::full().template {
+                super::super::full()
+            } else {
+                super::super::quick()
+            };
+            assert_eq!(tier.template, words[1], "no tier has template {}", words[1]);
+            let shift = crate::validate::plots::reference_shift(&template).unwrap();
+            let expected =
+                crate::validate::plots::grid_section(&points, &tier.log_m, &tier.log_ca, shift);
+            assert_eq!(
+                body,
+                expected.trim(),
+                "README's grid of {} is not its report's grid",
+                words[0]
+            );
+            grids += 1;
+            rest = &after[body_start + end..];
+        }
+        assert!(grids >= 2, "{grids} grids in README.md");
+    }
 }

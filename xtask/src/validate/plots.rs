@@ -422,6 +422,71 @@ fn trends_section(results: &[PointResult], tier: &Tier) -> String {
     s
 }
 
+/// A grid axis: the values of `grid` and `values`, sorted, those within 1e-9 of each other
+/// once.
+pub fn axis_union(grid: &[f64], values: impl IntoIterator<Item = f64>) -> Vec<f64> {
+    let mut v: Vec<f64> = grid.iter().copied().chain(values).collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+    v
+}
+
+/// The short name of a regime in [`grid_section`]'s cells.
+fn regime_abbreviation(regime: &str) -> &str {
+    match regime {
+        "viscous_fingering" => "VF",
+        "capillary_fingering" => "CF",
+        "stable" => "SD",
+        "crossover" => "X",
+        other => other,
+    }
+}
+
+/// The report's "The diagram as a grid": one Markdown table with a row per log M (the highest
+/// first, as on the diagram) and a column per log Ca, each cell the point's regime and S_bt,
+/// ✓ where the regime is the reference schematic's ([`reference_regime`] with `shift`),
+/// `*` where the point is not resolved ([`torn_below_dx`], ringed on the diagram) and – where
+/// the table has no point. The axes are `log_m` and `log_ca` (the tier's grid, with any
+/// other values the points hold). The README's summary grids are this table of the recorded
+/// sweeps, checked by a test (`readme_grids_are_the_recorded_tables`).
+pub fn grid_section(results: &[PointResult], log_m: &[f64], log_ca: &[f64], shift: f64) -> String {
+    let rows = axis_union(log_m, results.iter().map(|r| r.log_m));
+    let cols = axis_union(log_ca, results.iter().map(|r| r.log_ca));
+    let mut s = String::from("| log M ↓, log Ca → |");
+    for c in &cols {
+        s.push_str(&format!(" {c:+.1} |"));
+    }
+    s.push_str("\n|---|");
+    s.push_str(&"---|".repeat(cols.len()));
+    s.push('\n');
+    for m in rows.iter().rev() {
+        s.push_str(&format!("| {m:+.1} |"));
+        for c in &cols {
+            let point = results
+                .iter()
+                .find(|r| (r.log_m - m).abs() < 1e-9 && (r.log_ca - c).abs() < 1e-9);
+            match point {
+                None => s.push_str(" – |"),
+                Some(r) => {
+                    s.push_str(&format!(
+                        " {} {:.3}{}{} |",
+                        regime_abbreviation(&r.regime),
+                        r.saturation_breakthrough,
+                        if reference_regime(r.log_m, r.log_ca, shift) == r.regime {
+                            " ✓"
+                        } else {
+                            ""
+                        },
+                        if torn_below_dx(r) { " *" } else { "" }
+                    ));
+                }
+            }
+        }
+        s.push('\n');
+    }
+    s
+}
+
 /// `report.md`: agreement with the references and what is not reproduced.
 pub fn report(
     results: &[PointResult],
@@ -516,6 +581,9 @@ pub fn report(
         "\n{agree} of {} points fall in the regime of the reference schematic (Lenormand et al. 1988, capillary boundary shifted by log10(100/N) = {shift:+.2} for N pores along the flow).\n\n",
         results.len()
     ));
+    s.push_str("## The diagram as a grid\n\nRegime and S_bt at breakthrough, log M down (the highest first), log Ca across: VF viscous fingering, CF capillary fingering, SD stable displacement, X crossover; ✓ the reference schematic's regime, * not resolved (ringed on the diagram), – no point.\n\n");
+    s.push_str(&grid_section(results, &tier.log_m, &tier.log_ca, shift));
+    s.push('\n');
     // Trends of the paper.
     s.push_str(&trends_section(results, tier));
     // Why the low-viscosity invader's saturation falls with the rate here: the films.
@@ -659,6 +727,42 @@ fn fractal_section(results: &[PointResult], ensembles: &[Ensemble]) -> String {
 mod tests {
     use super::*;
     use crate::validate::baselines::{MODELS, Pattern};
+
+    /// The grid puts the highest M on top and every Ca of the axes in a column, marks the
+    /// schematic's regime and the unresolved points, and leaves – where there is no point.
+    #[test]
+    fn the_grid_has_a_cell_per_point_and_marks_the_schematic() {
+        let point = |lm: f64, lc: f64, regime: &str, s: f64| PointResult {
+            log_m: lm,
+            log_ca: lc,
+            regime: regime.into(),
+            saturation_breakthrough: s,
+            weber_particle: 0.01,
+            capillary_particle: 0.01,
+            ..Default::default()
+        };
+        let torn = PointResult {
+            capillary_particle: 3.6,
+            ..point(-2.0, -1.0, "viscous_fingering", 0.461)
+        };
+        let results = [
+            point(2.0, -2.0, "crossover", 0.688),
+            point(2.0, -1.0, "stable", 0.78),
+            point(-2.0, -3.0, "capillary_fingering", 0.4),
+            torn,
+        ];
+        // The full tier's shift, log10(100/8).
+        let shift = (100.0f64 / 8.0).log10();
+        let g = grid_section(&results, &[-2.0, 2.0], &[-3.0, -2.0, -1.0], shift);
+        let expected = "| log M ↓, log Ca → | -3.0 | -2.0 | -1.0 |\n\
+                        |---|---|---|---|\n\
+                        | +2.0 | – | X 0.688 | SD 0.780 ✓ |\n\
+                        | -2.0 | CF 0.400 | – | VF 0.461 ✓ * |\n";
+        assert_eq!(g, expected);
+        // A value off the axes gets its own column.
+        let g = grid_section(&results[..1], &[2.0], &[-1.0], shift);
+        assert!(g.starts_with("| log M ↓, log Ca → | -2.0 | -1.0 |"), "{g}");
+    }
 
     /// The resolution section names the points above We_Δx = 1 or Ca_Δx = 1 with their
     /// fragments, gives the largest share among the others, and says when nothing was
