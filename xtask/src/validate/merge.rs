@@ -596,15 +596,18 @@ mod tests {
             let shift = crate::validate::plots::reference_shift(&template).unwrap();
             let expected =
                 crate::validate::plots::grid_section(&points, &tier.log_m, &tier.log_ca, shift);
+            // The README may indent a grid inside a list item.
+            let lines =
+                |t: &str| -> Vec<String> { t.lines().map(|l| l.trim().to_string()).collect() };
             assert_eq!(
-                body,
-                expected.trim(),
+                lines(body),
+                lines(&expected),
                 "README's grid of {} is not its report's grid",
                 words[0]
             );
             grids += 1;
             rest = &after[body_start + end..];
         }
-        assert!(grids >= 2, "{grids} grids in README.md");
+        assert!(grids >= 3, "{grids} grids in README.md");
     }
 }
