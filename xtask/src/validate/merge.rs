@@ -564,16 +564,25 @@ mod tests {
         assert!(tables >= 20, "{tables} tables under {}", figures.display());
     }
 
-    /// Each grid the README summarises a recorded sweep with, the lines between
-    /// `<!-- grid <table> <template> -->` and `<!-- /grid -->`, is the report's grid of that
-    /// table (`plots::grid_section` on the template's tier): a README number that drifts
-    /// from its record, or a record rerun without the README, fails here.
+    /// Each grid the README and docs/validation.md summarise a recorded sweep with, the lines
+    /// between `<!-- grid <table> <template> -->` and `<!-- /grid -->`, is the report's grid
+    /// of that table (`plots::grid_section` on the template's tier): a number in the docs
+    /// that drifts from its record, or a record rerun without its docs, fails here.
     #[test]
-    fn readme_grids_are_the_recorded_tables() {
+    fn doc_grids_are_the_recorded_tables() {
         let root = crate::root();
-        let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+        for (doc, least) in [("README.md", 3), ("docs/validation.md", 2)] {
+            let grids = check_grids(&root, doc);
+            assert!(grids >= least, "{grids} grids in {doc}");
+        }
+    }
+
+    /// Check every grid of `doc` (a path under the workspace root) against its table, and
+    /// count them.
+    fn check_grids(root: &Path, doc: &str) -> usize {
+        let text = std::fs::read_to_string(root.join(doc)).unwrap();
         let mut grids = 0;
-        let mut rest = readme.as_str();
+        let mut rest = text.as_str();
         while let Some(start) = rest.find("<!-- grid ") {
             let after = &rest[start + "<!-- grid ".len()..];
             let close = after.find("-->").expect("unclosed grid marker");
@@ -602,12 +611,12 @@ mod tests {
             assert_eq!(
                 lines(body),
                 lines(&expected),
-                "README's grid of {} is not its report's grid",
+                "{doc}'s grid of {} is not its report's grid",
                 words[0]
             );
             grids += 1;
             rest = &after[body_start + end..];
         }
-        assert!(grids >= 3, "{grids} grids in README.md");
+        grids
     }
 }

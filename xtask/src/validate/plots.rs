@@ -448,7 +448,7 @@ fn regime_abbreviation(regime: &str) -> &str {
 /// `*` where the point is not resolved ([`torn_below_dx`], ringed on the diagram) and – where
 /// the table has no point. The axes are `log_m` and `log_ca` (the tier's grid, with any
 /// other values the points hold). The README's summary grids are this table of the recorded
-/// sweeps, checked by a test (`readme_grids_are_the_recorded_tables`).
+/// sweeps, checked by a test (`doc_grids_are_the_recorded_tables`).
 pub fn grid_section(results: &[PointResult], log_m: &[f64], log_ca: &[f64], shift: f64) -> String {
     let rows = axis_union(log_m, results.iter().map(|r| r.log_m));
     let cols = axis_union(log_ca, results.iter().map(|r| r.log_ca));
