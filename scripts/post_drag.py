@@ -1,0 +1,245 @@
+#!/usr/bin/env python3
+"""The drag of the posts on the fluid in a flow through a micromodel, term by term.
+
+Reads a run's `snapshots.h5` (docs/io.md) and `summary.json`, and sums, over every pair of a
+non-solid particle f and a fixed solid particle s of the porous region, the force on f from s
+that pfsph's momentum equation applies (crates/pfsph-core/src/physics/momentum.rs, number-
+density form; Tartakovsky & Meakin 2005, Morris, Fox & Zhu 1997, Adami, Hu & Adams 2012):
+
+    pressure   -(P_f/n_f^2 + P_s/n_0^2) F(r) (r_f - r_s)
+               split into the uniform background's part, -p_b (1/n_f^2 + 1/n_0^2) F(r) (r_f - r_s),
+               which vanishes when the fluid sits symmetrically around each post, and the rest;
+    viscous    (2 mu_f) (v_f - v_s) / (n_f n_0) F(r), with the no-slip ghost velocity
+               v_s = -sum_f v_f W / sum_f W (walls.velocity = "extrapolated");
+    pair-wise  s_fs cos(3 pi r / 2h) (r_f - r_s)/r  (s_fs from the summary's pair table),
+
+where F(r) = W'(r)/r of the quintic kernel with support h, n_f = rho_f/m and solid particles
+take the rest number density n_0. Internal fluid-fluid forces cancel in the sum, so in a
+steady flow the total is the force that holds the fluid against the pressure drop. It is
+reported as a drag per cell in Pa: minus the x-force per unit depth over the channel width
+times the number of cells along the flow, comparable with the permeability check's ΔP per
+cell (`validation[0]` of `summary.json`). Also reported: how many fluid particles sit within
+1.5 Δx of a post on its upstream faces (the kernel-weighted mean direction from the solid
+neighbours to the particle within 45° of minus the flow) against the downstream faces, per
+snapshot.
+
+  python3 scripts/post_drag.py RUN [RUN ...] [--from T] [--porous A,B] [--width W]
+                               [--cells N] [--background P]
+  python3 scripts/post_drag.py --self-test
+
+--porous (m) bounds the posts counted (default 4e-5,3.6e-4: the quick tier's medium between
+its manifolds), --width is the channel width (default 2.4e-4 m), --cells the cells along the
+flow (default 4), --from the first snapshot time (default: the second half of the run),
+--background the background pressure p_b (default: the run's scene.toml, else the set-up's
+notes in the summary). numpy and h5py; docs/validation.md, "The
+resistance of the pair-wise-force fluid".
+"""
+import argparse
+import json
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+CHUNK = 400
+
+
+def quintic(h):
+    """W(r) and F(r) = W'(r)/r of the quintic spline with support h in 2D."""
+    alpha = 63.0 / (478.0 * math.pi * h * h)
+
+    def w(r):
+        q = 3.0 * r / h
+        a, b, c = (np.clip(k - q, 0.0, None) for k in (3.0, 2.0, 1.0))
+        return alpha * (a**5 - 6.0 * b**5 + 15.0 * c**5)
+
+    def f(r):
+        q = 3.0 * r / h
+        a, b, c = (np.clip(k - q, 0.0, None) for k in (3.0, 2.0, 1.0))
+        dw = -15.0 * alpha / h * (a**4 - 6.0 * b**4 + 15.0 * c**4)
+        return np.where(r > 0.0, dw / np.where(r > 0.0, r, 1.0), 0.0)
+
+    return w, f
+
+
+def pair_forces(xf, vf, pf, nf, xs, ps, h, n0, mu, pb, s_fs, dx):
+    """x-components of the force of the solids xs on the fluid xf, by term, and the counts
+    of fluid particles near the posts' upstream and downstream faces."""
+    w, f = quintic(h)
+    # Ghost velocities of the solids (x only is needed), from every non-solid neighbour.
+    num = np.zeros(len(xs))
+    den = np.zeros(len(xs))
+    for a in range(0, len(xf), CHUNK):
+        d = xf[a:a + CHUNK, None, :] - xs[None, :, :]
+        r = np.sqrt((d**2).sum(-1))
+        wk = np.where(r < h, w(r), 0.0)
+        num += (wk * vf[a:a + CHUNK, None, 0]).sum(0)
+        den += wk.sum(0)
+    vs = -num / np.where(den > 0.0, den, 1.0)
+    out = dict(pressure=0.0, background=0.0, viscous=0.0, pairwise=0.0, up=0, down=0)
+    per_solid = np.zeros(len(xs))  # x-force on the fluid from each solid particle, all terms
+    k = 1.5 * math.pi / h
+    for a in range(0, len(xf), CHUNK):
+        sl = slice(a, a + CHUNK)
+        d = xf[sl, None, :] - xs[None, :, :]  # r_f - r_s
+        r = np.sqrt((d**2).sum(-1))
+        inside = r < h
+        fr = np.where(inside, f(r), 0.0)
+        cf = 1.0 / nf[sl] ** 2
+        pres = -((pf[sl] * cf)[:, None] + ps[None, :] / n0**2) * fr * d[..., 0]
+        visc = 2.0 * mu * (vf[sl, None, 0] - vs[None, :]) / (nf[sl, None] * n0) * fr
+        out["pressure"] += pres.sum()
+        out["background"] -= (pb * (cf[:, None] + 1.0 / n0**2) * fr * d[..., 0]).sum()
+        out["viscous"] += visc.sum()
+        per_solid += pres.sum(0) + visc.sum(0)
+        if s_fs:
+            shape = np.where(inside & (r > 0.0), np.cos(k * r), 0.0)
+            pair = s_fs * shape * d[..., 0] / np.where(r > 0.0, r, 1.0)
+            out["pairwise"] += pair.sum()
+            per_solid += pair.sum(0)
+        # The face a fluid particle sits on: the direction away from the solid, the
+        # kernel-weighted mean of r_f - r_s (no tie between equidistant solids).
+        wk = np.where(inside, w(r), 0.0)
+        nvec = (wk[..., None] * d).sum(1)
+        norm = np.sqrt((nvec**2).sum(-1))
+        nx = nvec[:, 0] / np.where(norm > 0.0, norm, 1.0)
+        near = r.min(1) < 1.5 * dx
+        out["up"] += int((near & (nx < -math.sqrt(0.5))).sum())
+        out["down"] += int((near & (nx > math.sqrt(0.5))).sum())
+    out["per_solid"] = per_solid
+    return out
+
+
+def background_of(run, setup, given):
+    """The background pressure: --background, else the scene's first fluid's
+    `background_pressure`, else the one the set-up derived (its notes)."""
+    if given is not None:
+        return given
+    import tomllib
+
+    try:
+        scene = tomllib.load(open(f"{run}/scene.toml", "rb"))
+        pb = scene.get("fluid", [{}])[0].get("background_pressure")
+        if pb is not None:
+            return float(pb)
+    except OSError:
+        pass
+    for note in setup.get("notes", []):
+        m = re.search(r"background pressure ([0-9.eE+-]+) Pa", note)
+        if m:
+            return float(m.group(1))
+    sys.exit(f"post_drag.py: {run}: neither the scene nor the summary's notes state a background pressure: give --background")
+
+
+def analyse(run, start, porous, width, cells, background):
+    import h5py
+
+    for needed in ("summary.json", "snapshots.h5"):
+        if not os.path.isfile(f"{run}/{needed}"):
+            sys.exit(f"post_drag.py: {run}: no {needed} (give the output folder of a `pfsph run`)")
+    setup = json.load(open(f"{run}/summary.json"))["setup"]
+    h, dx, n0 = setup["h"], setup["dx"], setup["rest_number_density"]
+    water = setup["phases"][0]
+    mass, mu = water["particle_mass"], water["viscosity"]
+    pb = background_of(run, setup, background)
+    solid = next(i for i, p in enumerate(setup["phases"]) if p["density"] is None)
+    s_fs = setup["pairwise"][0][solid] if setup.get("pairwise") else 0.0
+    f = h5py.File(f"{run}/snapshots.h5", "r")
+    steps = sorted((g for g in f if g.startswith("step_")), key=lambda g: f[g].attrs["time"])
+    end = f[steps[-1]].attrs["time"]
+    start = 0.5 * end if start is None else start
+    rows = []
+    for name in steps:
+        g = f[name]
+        if g.attrs["time"] < start:
+            continue
+        x, v = g["position"][()], g["velocity"][()]
+        p, rho, kind = g["pressure"][()], g["density"][()], g["kind"][()]
+        # Fixed solids of the porous region (the buffers' support layers move).
+        s = (kind == 1) & (np.abs(v).max(1) == 0.0) & (x[:, 0] > porous[0]) & (x[:, 0] < porous[1])
+        fl = kind != 1
+        row = pair_forces(x[fl], v[fl], p[fl], rho[fl] / mass, x[s], p[s], h, n0, mu, pb, s_fs, dx)
+        cell = np.floor((x[s, 0] - porous[0]) / ((porous[1] - porous[0]) / cells)).astype(int)
+        row["cells"] = np.bincount(np.clip(cell, 0, cells - 1), weights=row.pop("per_solid"), minlength=cells)
+        rows.append(row)
+    if not rows:
+        sys.exit(f"post_drag.py: {run}: no snapshot at or after t = {start} s")
+    per_cell = -1.0 / (width * cells)
+    mean = {k: float(np.mean([r[k] for r in rows])) for k in rows[0] if k != "cells"}
+    by_cell = np.mean([r["cells"] for r in rows], axis=0) * -1.0 / width
+    total = np.array([r["pressure"] + r["viscous"] + r["pairwise"] for r in rows]) * per_cell
+    dp = json.load(open(f"{run}/summary.json"))["validation"]
+    dp = f'{float(re.search(r"ΔP = ([0-9.eE+-]+) Pa", dp[0]["name"]).group(1)):.2f}' if dp else "–"
+    pairwise = f"{mean['pairwise'] * per_cell:.2f}" if s_fs else "–"
+    print(
+        f"| {run} | {pb:.0f} | {len(rows)} | {dp} | {mean['pressure'] * per_cell:.2f} "
+        f"({mean['background'] * per_cell:.2f} + {(mean['pressure'] - mean['background']) * per_cell:.2f}) "
+        f"| {mean['viscous'] * per_cell:.2f} | {pairwise} "
+        f"| {total.mean():.2f} ± {total.std():.2f} | {' / '.join(f'{c:.2f}' for c in by_cell)} "
+        f"| {mean['up'] / len(rows):.1f} / {mean['down'] / len(rows):.1f} |"
+    )
+
+
+def self_test():
+    """A lattice of fluid around a lattice post: a uniform pressure gives no force, a
+    linear one P = P0 - G x the post's share of it, -G A (A its area: the continuum's
+    -∫_post ∇P dA), and fluid moving at a uniform velocity is held back by the no-slip
+    post, by a force that doubles with the velocity."""
+    dx, h = 5e-6, 2e-5
+    n0 = 1.0 / dx**2
+    ij = np.array([(i, j) for i in range(-30, 31) for j in range(-30, 31)], float)
+    x = ij * dx
+    rad = 6.2 * dx
+    in_post = np.hypot(x[:, 0], x[:, 1]) < rad
+    # Keep the fluid within 20 dx of the centre, so every post particle sees a full support.
+    xf = x[~in_post & (np.abs(x).max(1) < 20.0 * dx)]
+    xs = x[in_post]
+    area = len(xs) * dx**2
+    zero = np.zeros((len(xf), 2))
+    nf = np.full(len(xf), n0)
+    p0, g = 1.0e4, 2.0e6
+    u = pair_forces(xf, zero, np.full(len(xf), p0), nf, xs, np.full(len(xs), p0), h, n0, 1e-3, p0, 0.0, dx)
+    assert abs(u["pressure"]) < 1e-9 * p0 * dx, u
+    assert abs(u["background"]) < 1e-9 * p0 * dx, u
+    assert u["up"] == u["down"] > 0, u
+    lin = pair_forces(
+        xf, zero, p0 - g * xf[:, 0], nf, xs, p0 - g * xs[:, 0], h, n0, 1e-3, p0, 0.0, dx
+    )
+    ratio = lin["pressure"] / (-g * area)
+    assert abs(ratio - 1.0) < 0.02, ratio
+    # The background's part of a linear field is still zero: the arrangement is symmetric.
+    assert abs(lin["background"]) < 1e-9 * p0 * dx, lin
+    u1 = np.tile([1e-3, 0.0], (len(xf), 1))
+    v1 = pair_forces(xf, u1, np.full(len(xf), p0), nf, xs, np.full(len(xs), p0), h, n0, 1e-3, p0, 0.0, dx)
+    v2 = pair_forces(xf, 2.0 * u1, np.full(len(xf), p0), nf, xs, np.full(len(xs), p0), h, n0, 1e-3, p0, 0.0, dx)
+    assert v1["viscous"] < 0.0 and abs(v2["viscous"] / v1["viscous"] - 2.0) < 1e-12, (v1, v2)
+    print(f"post_drag.py --self-test: uniform pressure force {u['pressure']:.1e} N/m, "
+          f"linear field {ratio:.4f} of -G A; ok")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("runs", nargs="*")
+    ap.add_argument("--from", dest="start", type=float)
+    ap.add_argument("--porous", default="4e-5,3.6e-4")
+    ap.add_argument("--width", type=float, default=2.4e-4)
+    ap.add_argument("--cells", type=int, default=4)
+    ap.add_argument("--background", type=float)
+    ap.add_argument("--self-test", action="store_true")
+    a = ap.parse_args()
+    if a.self_test:
+        self_test()
+        return
+    if not a.runs:
+        ap.error("give a run folder, or --self-test")
+    porous = tuple(float(v) for v in a.porous.split(","))
+    print("| run | p_b (Pa) | snapshots | ΔP per cell (check) | pressure drag (background + rest) | viscous | pair-wise | total drag per cell (Pa) | drag in each cell along the flow (Pa) | fluid at upstream / downstream faces |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for run in a.runs:
+        analyse(run, a.start, porous, a.width, a.cells, a.background)
+
+
+if __name__ == "__main__":
+    main()
