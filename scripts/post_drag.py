@@ -139,7 +139,8 @@ def analyse(run, start, porous, width, cells, background):
     for needed in ("summary.json", "snapshots.h5"):
         if not os.path.isfile(f"{run}/{needed}"):
             sys.exit(f"post_drag.py: {run}: no {needed} (give the output folder of a `pfsph run`)")
-    setup = json.load(open(f"{run}/summary.json"))["setup"]
+    summary = json.load(open(f"{run}/summary.json"))
+    setup = summary["setup"]
     h, dx, n0 = setup["h"], setup["dx"], setup["rest_number_density"]
     water = setup["phases"][0]
     mass, mu = water["particle_mass"], water["viscosity"]
@@ -170,7 +171,7 @@ def analyse(run, start, porous, width, cells, background):
     mean = {k: float(np.mean([r[k] for r in rows])) for k in rows[0] if k != "cells"}
     by_cell = np.mean([r["cells"] for r in rows], axis=0) * -1.0 / width
     total = np.array([r["pressure"] + r["viscous"] + r["pairwise"] for r in rows]) * per_cell
-    dp = json.load(open(f"{run}/summary.json"))["validation"]
+    dp = summary["validation"]
     dp = f'{float(re.search(r"ΔP = ([0-9.eE+-]+) Pa", dp[0]["name"]).group(1)):.2f}' if dp else "–"
     pairwise = f"{mean['pairwise'] * per_cell:.2f}" if s_fs else "–"
     print(

@@ -52,6 +52,11 @@ use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 mod baselines;
+mod interrupt;
+mod merge;
+mod plan;
+mod plots;
+mod progress;
 
 /// An empty scratch folder for a test, `pfsph_<tag>_<pid>` under the system's temp folder.
 #[cfg(test)]
@@ -61,11 +66,6 @@ pub(crate) fn test_dir(tag: &str) -> PathBuf {
     std::fs::create_dir_all(&d).unwrap();
     d
 }
-mod interrupt;
-mod merge;
-mod plan;
-mod plots;
-mod progress;
 
 /// A sweep tier.
 #[derive(Debug, Clone)]

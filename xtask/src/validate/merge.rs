@@ -596,15 +596,13 @@ mod tests {
             let points = read_csv(&root.join(words[0])).unwrap();
             let template: toml::Table =
                 toml::from_str(&std::fs::read_to_string(root.join(words[1])).unwrap()).unwrap();
-            let tier = if words[1] == super::super::full().template {
-                super::super::full()
-            } else {
-                super::super::quick()
-            };
-            assert_eq!(tier.template, words[1], "no tier has template {}", words[1]);
-            let shift = crate::validate::plots::reference_shift(&template).unwrap();
+            let tier = [super::super::full(), super::super::quick()]
+                .into_iter()
+                .find(|t| t.template == words[1])
+                .unwrap_or_else(|| panic!("no tier has template {}", words[1]));
+            let shift = super::super::plots::reference_shift(&template).unwrap();
             let expected =
-                crate::validate::plots::grid_section(&points, &tier.log_m, &tier.log_ca, shift);
+                super::super::plots::grid_section(&points, &tier.log_m, &tier.log_ca, shift);
             // The README may indent a grid inside a list item.
             let lines =
                 |t: &str| -> Vec<String> { t.lines().map(|l| l.trim().to_string()).collect() };
