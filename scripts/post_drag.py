@@ -17,21 +17,23 @@ where F(r) = W'(r)/r of the quintic kernel with support h, n_f = rho_f/m and sol
 take the rest number density n_0. Internal fluid-fluid forces cancel in the sum, so in a
 steady flow the total is the force that holds the fluid against the pressure drop. It is
 reported as a drag per cell in Pa: minus the x-force per unit depth over the channel width
-times the number of cells along the flow, comparable with the permeability check's ΔP per
-cell (`validation[0]` of `summary.json`). Also reported: how many fluid particles sit within
+times the number of cells along the flow, comparable with the permeability check's ΔP
+(`validation[0]` of `summary.json`, over its windows' distance L) times the cell length
+over L. Also reported: how many fluid particles sit within
 1.5 Δx of a post on its upstream faces (the kernel-weighted mean direction from the solid
 neighbours to the particle within 45° of minus the flow) against the downstream faces, per
 snapshot.
 
   python3 scripts/post_drag.py RUN [RUN ...] [--from T] [--porous A,B] [--width W]
-                               [--cells N] [--background P]
+                               [--cells N] [--background P] [--by-cell]
   python3 scripts/post_drag.py --self-test
 
 --porous (m) bounds the posts counted (default 4e-5,3.6e-4: the quick tier's medium between
 its manifolds), --width is the channel width (default 2.4e-4 m), --cells the cells along the
 flow (default 4), --from the first snapshot time (default: the second half of the run),
 --background the background pressure p_b (default: the run's scene.toml, else the set-up's
-notes in the summary). numpy and h5py; docs/validation.md, "The
+notes in the summary); --by-cell adds a table of the drag in each cell split into the
+uniform background's part and the rest. numpy and h5py; docs/validation.md, "The
 resistance of the pair-wise-force fluid".
 """
 import argparse
@@ -80,6 +82,7 @@ def pair_forces(xf, vf, pf, nf, xs, ps, h, n0, mu, pb, s_fs, dx):
     vs = -num / np.where(den > 0.0, den, 1.0)
     out = dict(pressure=0.0, background=0.0, viscous=0.0, pairwise=0.0, up=0, down=0)
     per_solid = np.zeros(len(xs))  # x-force on the fluid from each solid particle, all terms
+    per_solid_bg = np.zeros(len(xs))  # the uniform background's part of it
     k = 1.5 * math.pi / h
     for a in range(0, len(xf), CHUNK):
         sl = slice(a, a + CHUNK)
@@ -91,7 +94,9 @@ def pair_forces(xf, vf, pf, nf, xs, ps, h, n0, mu, pb, s_fs, dx):
         pres = -((pf[sl] * cf)[:, None] + ps[None, :] / n0**2) * fr * d[..., 0]
         visc = 2.0 * mu * (vf[sl, None, 0] - vs[None, :]) / (nf[sl, None] * n0) * fr
         out["pressure"] += pres.sum()
-        out["background"] -= (pb * (cf[:, None] + 1.0 / n0**2) * fr * d[..., 0]).sum()
+        bg = -(pb * (cf[:, None] + 1.0 / n0**2) * fr * d[..., 0]).sum(0)
+        out["background"] += bg.sum()
+        per_solid_bg += bg
         out["viscous"] += visc.sum()
         per_solid += pres.sum(0) + visc.sum(0)
         if s_fs:
@@ -109,6 +114,7 @@ def pair_forces(xf, vf, pf, nf, xs, ps, h, n0, mu, pb, s_fs, dx):
         out["up"] += int((near & (nx < -math.sqrt(0.5))).sum())
         out["down"] += int((near & (nx > math.sqrt(0.5))).sum())
     out["per_solid"] = per_solid
+    out["per_solid_bg"] = per_solid_bg
     return out
 
 
@@ -163,16 +169,25 @@ def analyse(run, start, porous, width, cells, background):
         fl = kind != 1
         row = pair_forces(x[fl], v[fl], p[fl], rho[fl] / mass, x[s], p[s], h, n0, mu, pb, s_fs, dx)
         cell = np.floor((x[s, 0] - porous[0]) / ((porous[1] - porous[0]) / cells)).astype(int)
-        row["cells"] = np.bincount(np.clip(cell, 0, cells - 1), weights=row.pop("per_solid"), minlength=cells)
+        cell = np.clip(cell, 0, cells - 1)
+        row["cells"] = np.bincount(cell, weights=row.pop("per_solid"), minlength=cells)
+        row["cells_bg"] = np.bincount(cell, weights=row.pop("per_solid_bg"), minlength=cells)
         rows.append(row)
     if not rows:
         sys.exit(f"post_drag.py: {run}: no snapshot at or after t = {start} s")
     per_cell = -1.0 / (width * cells)
-    mean = {k: float(np.mean([r[k] for r in rows])) for k in rows[0] if k != "cells"}
+    mean = {k: float(np.mean([r[k] for r in rows])) for k in rows[0] if not k.startswith("cells")}
     by_cell = np.mean([r["cells"] for r in rows], axis=0) * -1.0 / width
+    by_cell_bg = np.mean([r["cells_bg"] for r in rows], axis=0) * -1.0 / width
     total = np.array([r["pressure"] + r["viscous"] + r["pairwise"] for r in rows]) * per_cell
+    # The check's ΔP is over L, between windows one period inside each end of the medium:
+    # one cell of the quick tier's 4, more in a longer medium. Per cell: ΔP times cell / L.
     dp = summary["validation"]
-    dp = f'{float(re.search(r"ΔP = ([0-9.eE+-]+) Pa", dp[0]["name"]).group(1)):.2f}' if dp else "–"
+    if dp:
+        m = re.search(r"over L = ([0-9.eE+-]+) m, ΔP = ([0-9.eE+-]+) Pa", dp[0]["name"])
+        dp = f"{float(m.group(2)) * (porous[1] - porous[0]) / cells / float(m.group(1)):.2f}"
+    else:
+        dp = "–"
     pairwise = f"{mean['pairwise'] * per_cell:.2f}" if s_fs else "–"
     print(
         f"| {run} | {pb:.0f} | {len(rows)} | {dp} | {mean['pressure'] * per_cell:.2f} "
@@ -181,6 +196,7 @@ def analyse(run, start, porous, width, cells, background):
         f"| {total.mean():.2f} ± {total.std():.2f} | {' / '.join(f'{c:.2f}' for c in by_cell)} "
         f"| {mean['up'] / len(rows):.1f} / {mean['down'] / len(rows):.1f} |"
     )
+    return run, by_cell_bg, by_cell - by_cell_bg
 
 
 def self_test():
@@ -209,6 +225,8 @@ def self_test():
         xf, zero, p0 - g * xf[:, 0], nf, xs, p0 - g * xs[:, 0], h, n0, 1e-3, p0, 0.0, dx
     )
     ratio = lin["pressure"] / (-g * area)
+    assert abs(lin["per_solid"].sum() - lin["pressure"] - lin["viscous"]) < 1e-12 * abs(lin["pressure"]), lin
+    assert abs(lin["per_solid_bg"].sum() - lin["background"]) < 1e-9 * p0 * dx, lin
     assert abs(ratio - 1.0) < 0.02, ratio
     # The background's part of a linear field is still zero: the arrangement is symmetric.
     assert abs(lin["background"]) < 1e-9 * p0 * dx, lin
@@ -228,6 +246,8 @@ def main():
     ap.add_argument("--width", type=float, default=2.4e-4)
     ap.add_argument("--cells", type=int, default=4)
     ap.add_argument("--background", type=float)
+    ap.add_argument("--by-cell", action="store_true",
+                    help="also print the drag in each cell split into the uniform background's part and the rest")
     ap.add_argument("--self-test", action="store_true")
     a = ap.parse_args()
     if a.self_test:
@@ -238,8 +258,13 @@ def main():
     porous = tuple(float(v) for v in a.porous.split(","))
     print("| run | p_b (Pa) | snapshots | ΔP per cell (check) | pressure drag (background + rest) | viscous | pair-wise | total drag per cell (Pa) | drag in each cell along the flow (Pa) | fluid at upstream / downstream faces |")
     print("|---|---|---|---|---|---|---|---|---|---|")
-    for run in a.runs:
-        analyse(run, a.start, porous, a.width, a.cells, a.background)
+    split = [analyse(run, a.start, porous, a.width, a.cells, a.background) for run in a.runs]
+    if a.by_cell:
+        print()
+        print("| run | uniform background's part of the drag, each cell (Pa) | the rest (pressure, viscous, pair-wise), each cell (Pa) |")
+        print("|---|---|---|")
+        for run, bg, rest in split:
+            print(f"| {run} | {' / '.join(f'{c:.2f}' for c in bg)} | {' / '.join(f'{c:.2f}' for c in rest)} |")
 
 
 if __name__ == "__main__":
