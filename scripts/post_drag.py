@@ -25,7 +25,8 @@ neighbours to the particle within 45° of minus the flow) against the downstream
 snapshot.
 
   python3 scripts/post_drag.py RUN [RUN ...] [--from T] [--porous A,B] [--width W]
-                               [--cells N] [--background P] [--by-cell]
+                               [--cells N] [--background P] [--by-cell] [--by-face]
+                               [--profile BIN]
   python3 scripts/post_drag.py --self-test
 
 --porous (m) bounds the posts counted (default 4e-5,3.6e-4: the quick tier's medium between
@@ -33,7 +34,10 @@ its manifolds), --width is the channel width (default 2.4e-4 m), --cells the cel
 flow (default 4), --from the first snapshot time (default: the second half of the run),
 --background the background pressure p_b (default: the run's scene.toml, else the set-up's
 notes in the summary); --by-cell adds a table of the drag in each cell split into the
-uniform background's part and the rest. numpy and h5py; docs/validation.md, "The
+uniform background's part and the rest, --by-face one of that part in each cell split by
+the face of the posts the fluid sits on (upstream, downstream, side), --profile BIN the
+fluid's count, mean n/n0, pressure and u_x in bins of BIN m along the flow (from x = 0 to
+the outlet manifold's end). numpy and h5py; docs/validation.md, "The
 resistance of the pair-wise-force fluid".
 """
 import argparse
@@ -83,6 +87,7 @@ def pair_forces(xf, vf, pf, nf, xs, ps, h, n0, mu, pb, s_fs, dx):
     out = dict(pressure=0.0, background=0.0, viscous=0.0, pairwise=0.0, up=0, down=0)
     per_solid = np.zeros(len(xs))  # x-force on the fluid from each solid particle, all terms
     per_solid_bg = np.zeros(len(xs))  # the uniform background's part of it
+    per_solid_bg_face = np.zeros((3, len(xs)))  # that part from fluid on each face: up, down, side
     k = 1.5 * math.pi / h
     for a in range(0, len(xf), CHUNK):
         sl = slice(a, a + CHUNK)
@@ -94,7 +99,8 @@ def pair_forces(xf, vf, pf, nf, xs, ps, h, n0, mu, pb, s_fs, dx):
         pres = -((pf[sl] * cf)[:, None] + ps[None, :] / n0**2) * fr * d[..., 0]
         visc = 2.0 * mu * (vf[sl, None, 0] - vs[None, :]) / (nf[sl, None] * n0) * fr
         out["pressure"] += pres.sum()
-        bg = -(pb * (cf[:, None] + 1.0 / n0**2) * fr * d[..., 0]).sum(0)
+        bg_pair = -(pb * (cf[:, None] + 1.0 / n0**2) * fr * d[..., 0])
+        bg = bg_pair.sum(0)
         out["background"] += bg.sum()
         per_solid_bg += bg
         out["viscous"] += visc.sum()
@@ -113,7 +119,11 @@ def pair_forces(xf, vf, pf, nf, xs, ps, h, n0, mu, pb, s_fs, dx):
         near = r.min(1) < 1.5 * dx
         out["up"] += int((near & (nx < -math.sqrt(0.5))).sum())
         out["down"] += int((near & (nx > math.sqrt(0.5))).sum())
+        face = np.where(nx < -math.sqrt(0.5), 0, np.where(nx > math.sqrt(0.5), 1, 2))
+        for side in range(3):
+            per_solid_bg_face[side] += bg_pair[face == side].sum(0)
     out["per_solid"] = per_solid
+    out["per_solid_bg_face"] = per_solid_bg_face
     out["per_solid_bg"] = per_solid_bg
     return out
 
@@ -139,7 +149,7 @@ def background_of(run, setup, given):
     sys.exit(f"post_drag.py: {run}: neither the scene nor the summary's notes state a background pressure: give --background")
 
 
-def analyse(run, start, porous, width, cells, background):
+def analyse(run, start, porous, width, cells, background, profile=None):
     import h5py
 
     for needed in ("summary.json", "snapshots.h5"):
@@ -158,6 +168,9 @@ def analyse(run, start, porous, width, cells, background):
     end = f[steps[-1]].attrs["time"]
     start = 0.5 * end if start is None else start
     rows = []
+    if profile:  # bins along the flow: fluid count, sum of n/n0, of p, of u_x
+        edges = np.arange(0.0, porous[1] + porous[0] + 0.5 * profile, profile)
+        prof = np.zeros((4, len(edges) - 1))
     for name in steps:
         g = f[name]
         if g.attrs["time"] < start:
@@ -167,11 +180,19 @@ def analyse(run, start, porous, width, cells, background):
         # Fixed solids of the porous region (the buffers' support layers move).
         s = (kind == 1) & (np.abs(v).max(1) == 0.0) & (x[:, 0] > porous[0]) & (x[:, 0] < porous[1])
         fl = kind != 1
+        if profile:
+            b = np.digitize(x[fl, 0], edges) - 1
+            ok = (b >= 0) & (b < len(edges) - 1)
+            for q, wts in enumerate((None, rho[fl] / mass / n0, p[fl], v[fl, 0])):
+                prof[q] += np.bincount(b[ok], weights=None if wts is None else wts[ok], minlength=len(edges) - 1)
         row = pair_forces(x[fl], v[fl], p[fl], rho[fl] / mass, x[s], p[s], h, n0, mu, pb, s_fs, dx)
         cell = np.floor((x[s, 0] - porous[0]) / ((porous[1] - porous[0]) / cells)).astype(int)
         cell = np.clip(cell, 0, cells - 1)
         row["cells"] = np.bincount(cell, weights=row.pop("per_solid"), minlength=cells)
         row["cells_bg"] = np.bincount(cell, weights=row.pop("per_solid_bg"), minlength=cells)
+        row["cells_bg_face"] = np.array(
+            [np.bincount(cell, weights=w, minlength=cells) for w in row.pop("per_solid_bg_face")]
+        )
         rows.append(row)
     if not rows:
         sys.exit(f"post_drag.py: {run}: no snapshot at or after t = {start} s")
@@ -179,15 +200,16 @@ def analyse(run, start, porous, width, cells, background):
     mean = {k: float(np.mean([r[k] for r in rows])) for k in rows[0] if not k.startswith("cells")}
     by_cell = np.mean([r["cells"] for r in rows], axis=0) * -1.0 / width
     by_cell_bg = np.mean([r["cells_bg"] for r in rows], axis=0) * -1.0 / width
+    by_face = np.mean([r["cells_bg_face"] for r in rows], axis=0) * -1.0 / width
     total = np.array([r["pressure"] + r["viscous"] + r["pairwise"] for r in rows]) * per_cell
     # The check's ΔP is over L, between windows one period inside each end of the medium:
     # one cell of the quick tier's 4, more in a longer medium. Per cell: ΔP times cell / L.
-    dp = summary["validation"]
-    if dp:
-        m = re.search(r"over L = ([0-9.eE+-]+) m, ΔP = ([0-9.eE+-]+) Pa", dp[0]["name"])
-        dp = f"{float(m.group(2)) * (porous[1] - porous[0]) / cells / float(m.group(1)):.2f}"
-    else:
-        dp = "–"
+    dp = "–"
+    for entry in summary.get("validation", []):
+        m = re.search(r"^permeability: .* over L = ([0-9.eE+-]+) m, ΔP = ([0-9.eE+-]+) Pa", entry["name"])
+        if m:
+            dp = f"{float(m.group(2)) * (porous[1] - porous[0]) / cells / float(m.group(1)):.2f}"
+            break
     pairwise = f"{mean['pairwise'] * per_cell:.2f}" if s_fs else "–"
     print(
         f"| {run} | {pb:.0f} | {len(rows)} | {dp} | {mean['pressure'] * per_cell:.2f} "
@@ -196,7 +218,17 @@ def analyse(run, start, porous, width, cells, background):
         f"| {total.mean():.2f} ± {total.std():.2f} | {' / '.join(f'{c:.2f}' for c in by_cell)} "
         f"| {mean['up'] / len(rows):.1f} / {mean['down'] / len(rows):.1f} |"
     )
-    return run, by_cell_bg, by_cell - by_cell_bg
+    if profile:
+        print(f"\n{run}: the fluid along the flow, mean over {len(rows)} snapshots")
+        print("| x (µm) | fluid particles | n/n0 | p (Pa) | u_x (mm/s) |")
+        print("|---|---|---|---|---|")
+        for i in range(len(edges) - 1):
+            c = prof[0, i]
+            if c > 0:
+                print(f"| {edges[i] * 1e6:.0f}–{edges[i + 1] * 1e6:.0f} | {c / len(rows):.1f} | "
+                      f"{prof[1, i] / c:.5f} | {prof[2, i] / c:.2f} | {prof[3, i] / c * 1e3:.3f} |")
+        print()
+    return run, by_cell_bg, by_cell - by_cell_bg, by_face
 
 
 def self_test():
@@ -227,6 +259,22 @@ def self_test():
     ratio = lin["pressure"] / (-g * area)
     assert abs(lin["per_solid"].sum() - lin["pressure"] - lin["viscous"]) < 1e-12 * abs(lin["pressure"]), lin
     assert abs(lin["per_solid_bg"].sum() - lin["background"]) < 1e-9 * p0 * dx, lin
+    # The faces split the background's part without loss; on a symmetric post the fluid
+    # upstream is pushed back (-x), the fluid downstream forwards, by as much to 1 % (the
+    # lattice's particles at exactly 45 degrees fall to one side or the other by rounding).
+    # Fluid on the upstream side only: the background pushes it back, and the split by
+    # solid particle (as binned into cells) and by face keeps every part of it.
+    half = xf[:, 0] < 0.0
+    one = pair_forces(xf[half], zero[half], np.full(half.sum(), p0), nf[half], xs,
+                      np.full(len(xs), p0), h, n0, 1e-3, p0, 0.0, dx)
+    assert one["background"] < -1e-3 * p0 * dx, one
+    assert abs(one["per_solid_bg"].sum() - one["background"]) < 1e-12 * abs(one["background"]), one
+    two = np.bincount((xs[:, 0] > 0.0).astype(int), weights=one["per_solid_bg"], minlength=2)
+    assert abs(two.sum() - one["background"]) < 1e-12 * abs(one["background"]) and two[0] < 0.0, two
+    assert abs(one["per_solid_bg_face"].sum() - one["background"]) < 1e-12 * abs(one["background"]), one
+    faces = u["per_solid_bg_face"].sum(1)
+    assert abs(faces.sum() - u["background"]) < 1e-9 * p0 * dx, faces
+    assert faces[0] < 0.0 < faces[1] and abs(faces[0] + faces[1]) < 1e-2 * faces[1], faces
     assert abs(ratio - 1.0) < 0.02, ratio
     # The background's part of a linear field is still zero: the arrangement is symmetric.
     assert abs(lin["background"]) < 1e-9 * p0 * dx, lin
@@ -248,6 +296,10 @@ def main():
     ap.add_argument("--background", type=float)
     ap.add_argument("--by-cell", action="store_true",
                     help="also print the drag in each cell split into the uniform background's part and the rest")
+    ap.add_argument("--by-face", action="store_true",
+                    help="also print each cell's background part split by the face the fluid sits on")
+    ap.add_argument("--profile", type=float, metavar="BIN",
+                    help="also print the fluid's count, n/n0, pressure and u_x in bins of BIN m along the flow")
     ap.add_argument("--self-test", action="store_true")
     a = ap.parse_args()
     if a.self_test:
@@ -258,13 +310,20 @@ def main():
     porous = tuple(float(v) for v in a.porous.split(","))
     print("| run | p_b (Pa) | snapshots | ΔP per cell (check) | pressure drag (background + rest) | viscous | pair-wise | total drag per cell (Pa) | drag in each cell along the flow (Pa) | fluid at upstream / downstream faces |")
     print("|---|---|---|---|---|---|---|---|---|---|")
-    split = [analyse(run, a.start, porous, a.width, a.cells, a.background) for run in a.runs]
+    split = [analyse(run, a.start, porous, a.width, a.cells, a.background, a.profile) for run in a.runs]
     if a.by_cell:
         print()
         print("| run | uniform background's part of the drag, each cell (Pa) | the rest (pressure, viscous, pair-wise), each cell (Pa) |")
         print("|---|---|---|")
-        for run, bg, rest in split:
+        for run, bg, rest, _ in split:
             print(f"| {run} | {' / '.join(f'{c:.2f}' for c in bg)} | {' / '.join(f'{c:.2f}' for c in rest)} |")
+    if a.by_face:
+        print()
+        print("| run | cell | background's part from the fluid on the posts' upstream / downstream / side faces (Pa) | sum (Pa) |")
+        print("|---|---|---|---|")
+        for run, _, _, face in split:
+            for c in range(face.shape[1]):
+                print(f"| {run} | {c + 1} | {' / '.join(f'{v:.1f}' for v in face[:, c])} | {face[:, c].sum():.2f} |")
 
 
 if __name__ == "__main__":
