@@ -86,8 +86,8 @@ def pair_forces(xf, vf, pf, nf, xs, ps, h, n0, mu, pb, s_fs, dx):
     vs = -num / np.where(den > 0.0, den, 1.0)
     out = dict(pressure=0.0, background=0.0, viscous=0.0, pairwise=0.0, up=0, down=0)
     per_solid = np.zeros(len(xs))  # x-force on the fluid from each solid particle, all terms
-    per_solid_bg = np.zeros(len(xs))  # the uniform background's part of it
-    per_solid_bg_face = np.zeros((3, len(xs)))  # that part from fluid on each face: up, down, side
+    # The uniform background's part of it, from the fluid on each face: up, down, side.
+    per_solid_bg_face = np.zeros((3, len(xs)))
     k = 1.5 * math.pi / h
     for a in range(0, len(xf), CHUNK):
         sl = slice(a, a + CHUNK)
@@ -100,9 +100,7 @@ def pair_forces(xf, vf, pf, nf, xs, ps, h, n0, mu, pb, s_fs, dx):
         visc = 2.0 * mu * (vf[sl, None, 0] - vs[None, :]) / (nf[sl, None] * n0) * fr
         out["pressure"] += pres.sum()
         bg_pair = -(pb * (cf[:, None] + 1.0 / n0**2) * fr * d[..., 0])
-        bg = bg_pair.sum(0)
-        out["background"] += bg.sum()
-        per_solid_bg += bg
+        out["background"] += bg_pair.sum()
         out["viscous"] += visc.sum()
         per_solid += pres.sum(0) + visc.sum(0)
         if s_fs:
@@ -116,15 +114,15 @@ def pair_forces(xf, vf, pf, nf, xs, ps, h, n0, mu, pb, s_fs, dx):
         nvec = (wk[..., None] * d).sum(1)
         norm = np.sqrt((nvec**2).sum(-1))
         nx = nvec[:, 0] / np.where(norm > 0.0, norm, 1.0)
-        near = r.min(1) < 1.5 * dx
-        out["up"] += int((near & (nx < -math.sqrt(0.5))).sum())
-        out["down"] += int((near & (nx > math.sqrt(0.5))).sum())
         face = np.where(nx < -math.sqrt(0.5), 0, np.where(nx > math.sqrt(0.5), 1, 2))
+        near = r.min(1) < 1.5 * dx
+        out["up"] += int((near & (face == 0)).sum())
+        out["down"] += int((near & (face == 1)).sum())
         for side in range(3):
             per_solid_bg_face[side] += bg_pair[face == side].sum(0)
     out["per_solid"] = per_solid
     out["per_solid_bg_face"] = per_solid_bg_face
-    out["per_solid_bg"] = per_solid_bg
+    out["per_solid_bg"] = per_solid_bg_face.sum(0)
     return out
 
 
@@ -189,7 +187,7 @@ def analyse(run, start, porous, width, cells, background, profile=None):
         cell = np.floor((x[s, 0] - porous[0]) / ((porous[1] - porous[0]) / cells)).astype(int)
         cell = np.clip(cell, 0, cells - 1)
         row["cells"] = np.bincount(cell, weights=row.pop("per_solid"), minlength=cells)
-        row["cells_bg"] = np.bincount(cell, weights=row.pop("per_solid_bg"), minlength=cells)
+        del row["per_solid_bg"]  # the faces' sum: the cells' background part is by_face's
         row["cells_bg_face"] = np.array(
             [np.bincount(cell, weights=w, minlength=cells) for w in row.pop("per_solid_bg_face")]
         )
@@ -199,8 +197,8 @@ def analyse(run, start, porous, width, cells, background, profile=None):
     per_cell = -1.0 / (width * cells)
     mean = {k: float(np.mean([r[k] for r in rows])) for k in rows[0] if not k.startswith("cells")}
     by_cell = np.mean([r["cells"] for r in rows], axis=0) * -1.0 / width
-    by_cell_bg = np.mean([r["cells_bg"] for r in rows], axis=0) * -1.0 / width
     by_face = np.mean([r["cells_bg_face"] for r in rows], axis=0) * -1.0 / width
+    by_cell_bg = by_face.sum(0)
     total = np.array([r["pressure"] + r["viscous"] + r["pairwise"] for r in rows]) * per_cell
     # The check's ΔP is over L, between windows one period inside each end of the medium:
     # one cell of the quick tier's 4, more in a longer medium. Per cell: ΔP times cell / L.
@@ -259,9 +257,6 @@ def self_test():
     ratio = lin["pressure"] / (-g * area)
     assert abs(lin["per_solid"].sum() - lin["pressure"] - lin["viscous"]) < 1e-12 * abs(lin["pressure"]), lin
     assert abs(lin["per_solid_bg"].sum() - lin["background"]) < 1e-9 * p0 * dx, lin
-    # The faces split the background's part without loss; on a symmetric post the fluid
-    # upstream is pushed back (-x), the fluid downstream forwards, by as much to 1 % (the
-    # lattice's particles at exactly 45 degrees fall to one side or the other by rounding).
     # Fluid on the upstream side only: the background pushes it back, and the split by
     # solid particle (as binned into cells) and by face keeps every part of it.
     half = xf[:, 0] < 0.0
@@ -272,6 +267,9 @@ def self_test():
     two = np.bincount((xs[:, 0] > 0.0).astype(int), weights=one["per_solid_bg"], minlength=2)
     assert abs(two.sum() - one["background"]) < 1e-12 * abs(one["background"]) and two[0] < 0.0, two
     assert abs(one["per_solid_bg_face"].sum() - one["background"]) < 1e-12 * abs(one["background"]), one
+    # The faces split the background's part without loss; on a symmetric post the fluid
+    # upstream is pushed back (-x), the fluid downstream forwards, by as much to 1 % (the
+    # lattice's particles at exactly 45 degrees fall to one side or the other by rounding).
     faces = u["per_solid_bg_face"].sum(1)
     assert abs(faces.sum() - u["background"]) < 1e-9 * p0 * dx, faces
     assert faces[0] < 0.0 < faces[1] and abs(faces[0] + faces[1]) < 1e-2 * faces[1], faces
