@@ -371,3 +371,53 @@ fn interface_kappa_sets_the_convention_and_keeps_sigma() {
         default.note
     );
 }
+
+/// `interface.repulsive_core` is given in units of σ/Λ: at κ = 0 on the lattice-sum map the
+/// like-phase strength is s = σ/(2Λ), so a core of 0.9 is 1.8 s; the pair table itself is
+/// the one without a core (the core is a separate, phase-blind term), and the note says so.
+#[test]
+fn interface_repulsive_core_is_in_sigma_over_lambda_and_leaves_the_table() {
+    let text = std::fs::read_to_string(common::config("contact_angle.toml")).unwrap();
+    let table = |extra: &str, tag: &str| {
+        let t = text.replacen(
+            "[interface]\n",
+            &format!("[interface]\nkappa = 0.0\n{extra}"),
+            1,
+        );
+        let dir = common::out_dir(&format!("core_{tag}"));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("scene.toml");
+        std::fs::write(&path, &t).unwrap();
+        let loaded = pfsph::io::scene::load(&path).expect("scene loads");
+        let dx = loaded.scene.resolution.dx;
+        pfsph::cli::interface::pair_table(
+            loaded.scene.interface.as_ref().unwrap(),
+            &loaded.scene,
+            &path,
+            dx,
+            2,
+            true,
+        )
+        .expect("calibrates")
+    };
+    let plain = table("", "none");
+    let cored = table("repulsive_core = 0.9\n", "0.9");
+    assert_eq!(plain.core, 0.0);
+    assert_eq!(plain.table, cored.table);
+    let s = plain.table[0][0];
+    assert!(
+        (cored.core / s - 1.8).abs() < 1e-12,
+        "core/s = {}",
+        cored.core / s
+    );
+    assert!(
+        cored.note.contains("phase-blind repulsive core") && cored.note.contains("0.9 σ/Λ"),
+        "{}",
+        cored.note
+    );
+    assert!(
+        cored.note.contains("like-phase s = 0.5000 σ/Λ"),
+        "{}",
+        cored.note
+    );
+}

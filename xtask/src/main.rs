@@ -25,7 +25,7 @@ mod validate;
 const TASKS: [(&str, &str); 4] = [
     (
         "validate",
-        "cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--reynolds R] [--fixed-fluids] [--dx X] [--shifting A] [--kappa K] [--plan] [--merge a.csv,b.csv,…]\n  the drainage phase diagram over (log M, log Ca); --plan prints each point's bound on its cost (particle-steps, from its own set-up) and whether it is resolved, and runs nothing; --merge draws one diagram, table and report from several sweeps' phase_diagram.csv (the last table listed wins a shared point) and runs no point",
+        "cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--reynolds R] [--fixed-fluids] [--dx X] [--shifting A] [--kappa K] [--repulsive-core C] [--plan] [--merge a.csv,b.csv,…]\n  the drainage phase diagram over (log M, log Ca); --plan prints each point's bound on its cost (particle-steps, from its own set-up) and whether it is resolved, and runs nothing; --merge draws one diagram, table and report from several sweeps' phase_diagram.csv (the last table listed wins a shared point) and runs no point",
     ),
     (
         "bench",

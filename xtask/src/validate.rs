@@ -1,4 +1,4 @@
-//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--reynolds R] [--fixed-fluids] [--dx X] [--shifting A] [--kappa K] [--plan] [--merge a.csv,b.csv,…]`:
+//! `cargo xtask validate [--quick | --full] [--out <dir>] [--jobs N] [--only <substring>[,<substring>…]] [--seed N] [--log-m a,b,…] [--log-ca a,b,…] [--rows N] [--reynolds R] [--fixed-fluids] [--dx X] [--shifting A] [--kappa K] [--repulsive-core C] [--plan] [--merge a.csv,b.csv,…]`:
 //! the drainage phase diagram.
 //!
 //! Every point of a (log M, log Ca) grid is a drainage run of `configs/drainage.toml` (quick
@@ -37,7 +37,10 @@
 //! of the pair-wise forces at every point (`[interface] kappa = K`, s_nw = κ s; below 1, default
 //! the template's, which is the calibration's 0.5): a smaller κ gives the same σ and θ with a
 //! weaker like-phase cohesion, hence a weaker yield (docs/validation.md, "The resistance of the
-//! pair-wise-force fluid"), and uses the uncorrected lattice-sum map. A point the density guard stops is rerun
+//! pair-wise-force fluid"), and uses the uncorrected lattice-sum map; `--repulsive-core C`
+//! adds the phase-blind repulsion inside h/3 of C σ/Λ at every point (`[interface]
+//! repulsive_core = C`, ≥ 0; pfsph-core `physics::repulsive_core`), which gives back the
+//! nearest-neighbour repulsion a negative κ takes away and leaves σ and θ. A point the density guard stops is rerun
 //! ([`Tier::retries`]) with both viscosities doubled; one that ran without shifting is
 //! first rerun at the same viscosities with shifting ([`RETRY_SHIFTING`]). The report
 //! marks it. `--merge a.csv,b.csv,…` runs no point: it draws the diagram, tables and report
@@ -306,15 +309,21 @@ fn parse_shifting(s: &str) -> Result<f64> {
 }
 
 /// The template named in the report, with the `[interface] kappa` that `--kappa` set (the
-/// calibration's default 0.5 otherwise).
+/// calibration's default 0.5 otherwise) and the `repulsive_core` of `--repulsive-core`.
 fn template_label(template: &toml::Table, tier: &Tier) -> String {
-    match get_f64(template, &["interface", "kappa"]) {
+    let mut label = match get_f64(template, &["interface", "kappa"]) {
         Ok(k) => format!(
             "`{}` with `[interface] kappa = {k}` (`--kappa`: s_nw = κ s, the like-phase cohesion s = σ/(2Λ(1 − κ)) at the same σ; the recorded σ correction applies only at κ = 0.5, the uncorrected lattice-sum map at any other)",
             tier.template
         ),
         Err(_) => format!("`{}`", tier.template),
+    };
+    if let Ok(c) = get_f64(template, &["interface", "repulsive_core"]) {
+        label.push_str(&format!(
+            " and `[interface] repulsive_core = {c}` (`--repulsive-core`: a phase-blind repulsion inside h/3 of {c} σ/Λ on every fluid particle from every neighbour, which leaves σ and θ)"
+        ));
     }
+    label
 }
 
 /// The cohesion convention κ = s_nw/s of `--kappa`: finite and below 1 (immiscibility, as
@@ -325,6 +334,16 @@ fn parse_kappa(s: &str) -> Result<f64> {
         s,
         |k| k < 1.0,
         "a finite κ = s_nw/s below 1 (the fluids are miscible at κ ≥ 1)",
+    )
+}
+
+/// The strength of `--repulsive-core` (units of σ/Λ): finite and not negative.
+fn parse_repulsive_core(s: &str) -> Result<f64> {
+    checked_number(
+        "--repulsive-core",
+        s,
+        |c| c >= 0.0,
+        "a finite, non-negative core strength in units of σ/Λ (0: none)",
     )
 }
 
@@ -421,6 +440,10 @@ pub fn run(args: &[String]) -> Result<()> {
     let seed = whole_number(args, "--seed", 0, "a non-negative integer")?;
     // `--kappa K`: the pair-wise forces' cohesion convention at every point, parsed once.
     let kappa = arg_value(args, "--kappa").map(parse_kappa).transpose()?;
+    // `--repulsive-core C`: the phase-blind core at every point (σ/Λ), parsed once.
+    let core = arg_value(args, "--repulsive-core")
+        .map(parse_repulsive_core)
+        .transpose()?;
     // `--merge a.csv,b.csv,…`: the tables of sweeps already run, on the tier named.
     let merging = match args.iter().any(|a| a == "--merge") {
         false => None,
@@ -445,6 +468,9 @@ pub fn run(args: &[String]) -> Result<()> {
             // Another cohesion convention is another sweep: its own folder.
             if let Some(k) = kappa {
                 suffix.push_str(&format!("_kappa{k}"));
+            }
+            if let Some(c) = core {
+                suffix.push_str(&format!("_core{c}"));
             }
             // A merge does not write over the sweep's own folder.
             let merged = if merging.is_some() { "_merged" } else { "" };
@@ -476,12 +502,13 @@ pub fn run(args: &[String]) -> Result<()> {
                 "--dx",
                 "--shifting",
                 "--kappa",
+                "--repulsive-core",
                 "--merge",
             ]
             .contains(&a.as_str())
         {
             bail!(
-                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --kappa K, --plan, --merge a.csv,b.csv,…"
+                "unknown option `{a}`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --kappa K, --repulsive-core C, --plan, --merge a.csv,b.csv,…"
             );
         }
     }
@@ -506,6 +533,18 @@ pub fn run(args: &[String]) -> Result<()> {
             .and_then(|r| r.as_table_mut())
             .with_context(|| format!("--kappa: {} has no [interface]", template_path.display()))?
             .insert("kappa".into(), toml::Value::Float(k));
+    }
+    if let Some(c) = core {
+        template
+            .get_mut("interface")
+            .and_then(|r| r.as_table_mut())
+            .with_context(|| {
+                format!(
+                    "--repulsive-core: {} has no [interface]",
+                    template_path.display()
+                )
+            })?
+            .insert("repulsive_core".into(), toml::Value::Float(c));
     }
     let rows = whole_number(args, "--rows", 1, "a whole number of post rows ≥ 1")?;
     // `--rows N` and `--seed N` set keys of the template's `[geometry.medium]`.
@@ -1464,6 +1503,15 @@ mod tests {
             );
         }
         assert_eq!(parse_kappa("-9").unwrap(), -9.0);
+        assert_eq!(parse_repulsive_core("0.8").unwrap(), 0.8);
+        for bad in ["-0.1", "inf", "nan", "x"] {
+            let m = parse_repulsive_core(bad).unwrap_err().to_string();
+            assert!(
+                m.starts_with(&format!("--repulsive-core `{bad}`"))
+                    && m.contains("a finite, non-negative core strength in units of σ/Λ"),
+                "{m}"
+            );
+        }
         for bad in ["1", "2.5", "nan", "-inf", "k"] {
             assert_eq!(
                 parse_kappa(bad).unwrap_err().to_string(),
@@ -1484,6 +1532,16 @@ mod tests {
         assert!(
             template_label(&tk, &tier)
                 .starts_with("`configs/drainage.toml` with `[interface] kappa = -4` (`--kappa`"),
+            "{}",
+            template_label(&tk, &tier)
+        );
+        tk["interface"]
+            .as_table_mut()
+            .unwrap()
+            .insert("repulsive_core".into(), toml::Value::Float(0.8));
+        assert!(
+            template_label(&tk, &tier)
+                .ends_with(" and `[interface] repulsive_core = 0.8` (`--repulsive-core`: a phase-blind repulsion inside h/3 of 0.8 σ/Λ on every fluid particle from every neighbour, which leaves σ and θ)"),
             "{}",
             template_label(&tk, &tier)
         );
@@ -1525,7 +1583,7 @@ mod tests {
             .to_string();
         assert_eq!(
             e,
-            "unknown option `--fixed-fluid`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --kappa K, --plan, --merge a.csv,b.csv,…"
+            "unknown option `--fixed-fluid`: use --quick | --full, --out <dir>, --jobs N, --only <substring>[,<substring>…], --seed N, --log-m a,b,… --log-ca a,b,…, --rows N, --reynolds R, --fixed-fluids, --dx X, --shifting A, --kappa K, --repulsive-core C, --plan, --merge a.csv,b.csv,…"
         );
     }
 

@@ -4,6 +4,8 @@
 //!
 //! P_i = P_EOS,i + (n_i/(2D)) Σ_j r_ij · F_ij,  F_ij = s_ij cos(3π r_ij/2h) e_ij,
 //!
+//! with, where the scene has one, the phase-blind repulsive core's
+//! s_c max(cos(3π r_ij/2h), 0) e_ij added to F_ij (pfsph-core `physics::repulsive_core`);
 //! and, as a diagnostic, the virial of the SPH pressure pair force
 //! f_ij = −(P_i/n_i² + P_j/n_j²) ∇_i W_ij, P^SPH_i = (n_i/(2D)) Σ_j r_ij · f_ij, which
 //! equals P_EOS,i in a uniform, isotropic bulk (Σ_j r_ij ∂W/∂r = −D n) and departs from it
@@ -17,6 +19,7 @@ use pfsph_core::kernel::{CubicSpline, Kernel, KernelKind, Quintic, WendlandC2};
 use pfsph_core::neighbours::{CellList, Halo};
 use pfsph_core::particles::{Kind, Vector};
 use pfsph_core::physics::pairwise_force::PairwiseProfile;
+use pfsph_core::physics::repulsive_core::core_virial;
 use pfsph_core::solver::Solver;
 
 /// Per-particle pressures of the owned particles (Pa); solid entries are zero.
@@ -94,7 +97,8 @@ fn pressures<const D: usize, K: Kernel<D>>(
                     continue;
                 }
                 let r = r2.sqrt();
-                vir_pw += profile.virial(phases.s(p.phase[i], p.phase[j]), r);
+                vir_pw += profile.virial(phases.s(p.phase[i], p.phase[j]), r)
+                    + core_virial(cfg.repulsive_core, h, r);
                 let nj = p.n[j];
                 vir_sph -= (pi_n2 + p.p[j] / (nj * nj)) * kernel.f(r) * r2;
             }

@@ -21,6 +21,9 @@ pub struct PairTable {
     pub theta_deg: f64,
     /// Which map was used and why.
     pub note: String,
+    /// Strength s_c of the phase-blind repulsive core (N/m per unit depth in 2D, N in 3D):
+    /// `interface.repulsive_core` × σ/Λ, 0 without one.
+    pub core: f64,
 }
 
 /// Calibrate the scene's interface.
@@ -98,6 +101,16 @@ pub fn pair_table(
             }
         ),
     };
+    let core_units = iface.repulsive_core.unwrap_or(0.0);
+    let core = core_units * iface.sigma / cal.big_lambda;
+    let note = if core > 0.0 {
+        format!(
+            "{note}; a phase-blind repulsive core on the fluid from every neighbour of {core_units} σ/Λ = {core:.6e} (like-phase s = {:.4} σ/Λ)",
+            cal.s_ww * cal.big_lambda / iface.sigma
+        )
+    } else {
+        note
+    };
     let names: Vec<&str> = scene.fluids.iter().map(|f| f.name.as_str()).collect();
     let w = iface.wetting.as_deref().unwrap_or(names[0]);
     let nw = iface.nonwetting.as_deref().unwrap_or(names[1]);
@@ -127,5 +140,6 @@ pub fn pair_table(
         sigma: cal.sigma,
         theta_deg: cal.theta_deg,
         note,
+        core,
     })
 }

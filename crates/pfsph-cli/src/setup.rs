@@ -137,6 +137,9 @@ pub struct SetupInfo {
     pub expected_steps: u64,
     /// Pair-wise force strengths s_ij (N/m per unit depth in 2D), if any.
     pub pairwise: Option<Vec<Vec<f64>>>,
+    /// Strength s_c of the phase-blind repulsive core between fluid particles (N/m per
+    /// unit depth in 2D); 0 without `interface.repulsive_core`.
+    pub repulsive_core: f64,
     /// Narrowest throat of the medium (m), if known.
     pub throat_min: Option<f64>,
     /// Notes on what was derived or scaled.
@@ -604,10 +607,12 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
     } else {
         ViscosityMean::Arithmetic
     };
+    let mut repulsive_core = 0.0;
     let pairwise: Option<Vec<Vec<f64>>> = match &s.interface {
         Some(iface) => {
             let t = crate::interface::pair_table(iface, s, file, dx, D, has_solid)?;
             notes.push(t.note);
+            repulsive_core = t.core;
             Some(t.table)
         }
         None => None,
@@ -657,6 +662,7 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
     // ---- Solver. ----
     let mut cfg = SolverConfig::new(kernel, h, dx, domain, table);
     cfg.body_force = g;
+    cfg.repulsive_core = repulsive_core;
     cfg.wall_velocity = if s.walls.velocity == "zero" {
         WallVelocity::Zero
     } else {
@@ -817,6 +823,7 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
         end_time: s.time.end,
         expected_steps: (s.time.end / dt0.dt).ceil() as u64,
         pairwise,
+        repulsive_core,
         throat_min,
         notes,
     };

@@ -124,6 +124,10 @@ pub struct SolverConfig<const D: usize> {
     /// δr_i = −A h |v_i| Δt ∇C_i, applied after every step's forces
     /// ([`crate::physics::particle_shifting::run_shifts`]); 0 (the default) turns it off.
     pub shifting: f64,
+    /// Strength s_c of the phase-blind repulsive core between fluid particles
+    /// ([`crate::physics::repulsive_core`]; N/m per unit depth in 2D, N in 3D); 0 (the
+    /// default) adds nothing and skips the pass.
+    pub repulsive_core: f64,
 }
 
 impl<const D: usize> SolverConfig<D> {
@@ -143,6 +147,7 @@ impl<const D: usize> SolverConfig<D> {
             rest_number_density: None,
             relaxation_steps: 0,
             shifting: 0.0,
+            repulsive_core: 0.0,
         }
     }
 }
@@ -491,6 +496,13 @@ impl<const D: usize> Solver<D> {
                 "shifting",
                 cfg.shifting,
                 &format!("a shifting coefficient in [0, {MAX_SHIFTING}]"),
+            ));
+        }
+        if !(cfg.repulsive_core.is_finite() && cfg.repulsive_core >= 0.0) {
+            return Err(invalid(
+                "repulsive_core",
+                cfg.repulsive_core,
+                "a finite, non-negative core strength (N/m in 2D, N in 3D)",
             ));
         }
         if cfg.guards.max_mach.is_nan() || cfg.guards.max_mach <= 0.0 {
@@ -1251,6 +1263,18 @@ impl<const D: usize> Solver<D> {
                     accelerations::<K, D, false, false>(&kernel, &params, &inp, list, acc)
                 }
             };
+        }
+        if self.cfg.repulsive_core > 0.0 {
+            let p = &mut self.particles;
+            self.force_stats = crate::physics::repulsive_core::add_core_accelerations(
+                &p.pos,
+                &p.kind,
+                &p.mass[..n_owned],
+                &self.list,
+                h,
+                self.cfg.repulsive_core,
+                &mut p.acc[..n_owned],
+            );
         }
         let t3 = Instant::now();
         if let (Some(rs), None) = (&run_shift, &fused) {

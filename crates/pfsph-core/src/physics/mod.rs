@@ -9,6 +9,8 @@
 //! * [`momentum`]: pressure, Morris viscous and Tartakovsky–Meakin pair-wise forces.
 //! * [`pairwise_force`]: the pair-wise force law and its virial.
 //! * [`particle_shifting`]: geometric relaxation of the initial arrangement.
+//! * [`repulsive_core`]: an optional phase-blind repulsion between fluid particles inside
+//!   h/3, added after the force pass.
 //! * [`yardsticks`]: the plain reference loop and the minimal pair loop that the step is
 //!   measured against.
 
@@ -16,6 +18,7 @@ pub mod momentum;
 pub mod number_density;
 pub mod pairwise_force;
 pub mod particle_shifting;
+pub mod repulsive_core;
 pub mod wall_extrapolation;
 pub mod yardsticks;
 

@@ -77,7 +77,7 @@ pub struct ForceStats {
 impl ForceStats {
     /// Account for one particle's acceleration with |a|² = `a2`.
     #[inline(always)]
-    fn record(&mut self, a2: f64) {
+    pub(crate) fn record(&mut self, a2: f64) {
         if !a2.is_finite() {
             self.non_finite = true;
         } else if a2 > self.max_acc2 {
@@ -85,7 +85,7 @@ impl ForceStats {
         }
     }
 
-    fn merge(a: Self, b: Self) -> Self {
+    pub(crate) fn merge(a: Self, b: Self) -> Self {
         Self {
             max_acc2: a.max_acc2.max(b.max_acc2),
             non_finite: a.non_finite || b.non_finite,

@@ -290,6 +290,13 @@ pub struct InterfaceSpec {
     /// map without a correction).
     #[serde(default)]
     pub kappa: Option<f64>,
+    /// Strength of a phase-blind repulsive core, in units of σ/Λ (Λ the calibration's
+    /// lattice moment, so that the like-phase strength is s = σ/(2Λ(1 − κ)), 0.90 σ/Λ at
+    /// the default κ): F = s_c max(cos(3πr/2h), 0) e_ij on a fluid particle from every
+    /// neighbour, fluid of either phase or solid. Cancels from σ and θ in the mean field
+    /// (pfsph-core `physics::repulsive_core`). Default 0 (none).
+    #[serde(default)]
+    pub repulsive_core: Option<f64>,
 }
 
 fn default_theta() -> f64 {

@@ -388,6 +388,16 @@ pub fn validate(s: &Scene, file: &Path) -> Result<Dimension, SceneError> {
                 format!("expected κ = s_nw/s below 1 (κ ≥ 1 makes the fluids miscible), found {k}"),
             ));
         }
+        if let Some(c) = i.repulsive_core
+            && !(c.is_finite() && c >= 0.0)
+        {
+            return Err(v.err(
+                "interface.repulsive_core",
+                format!(
+                    "expected a finite, non-negative core strength in units of σ/Λ (0: none), found {c}"
+                ),
+            ));
+        }
         if !(i.theta_deg.is_finite() && (0.0..=180.0).contains(&i.theta_deg)) {
             return Err(v.err(
                 "interface.theta_deg",
