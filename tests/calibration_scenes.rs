@@ -314,6 +314,26 @@ fn scenes_refuse_bad_interface_input_naming_the_value() {
     );
 }
 
+/// The calibrated pair table of scene text `t` (2D, with a solid), written to and loaded
+/// from its own output folder `tag`.
+fn pair_table_of(t: &str, tag: &str) -> pfsph::cli::interface::PairTable {
+    let dir = common::out_dir(tag);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("scene.toml");
+    std::fs::write(&path, t).unwrap();
+    let loaded = pfsph::io::scene::load(&path).expect("scene loads");
+    let dx = loaded.scene.resolution.dx;
+    pfsph::cli::interface::pair_table(
+        loaded.scene.interface.as_ref().unwrap(),
+        &loaded.scene,
+        &path,
+        dx,
+        2,
+        true,
+    )
+    .expect("calibrates")
+}
+
 /// `interface.kappa` sets the free-parameter convention s_nw = κ s_nn = κ s_ww with σ kept:
 /// σ = 2Λ s (1 − κ), so s_nn scales as 1/(1 − κ) (pfsph-calibrate's analytical map), and a
 /// κ other than the default uses no recorded correction (the correction was measured at 0.5).
@@ -325,21 +345,7 @@ fn interface_kappa_sets_the_convention_and_keeps_sigma() {
             Some(k) => text.replacen("[interface]\n", &format!("[interface]\nkappa = {k}\n"), 1),
             None => text.clone(),
         };
-        let dir = common::out_dir(&format!("kappa_{kappa:?}"));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("scene.toml");
-        std::fs::write(&path, &t).unwrap();
-        let loaded = pfsph::io::scene::load(&path).expect("scene loads");
-        let dx = loaded.scene.resolution.dx;
-        pfsph::cli::interface::pair_table(
-            loaded.scene.interface.as_ref().unwrap(),
-            &loaded.scene,
-            &path,
-            dx,
-            2,
-            true,
-        )
-        .expect("calibrates")
+        pair_table_of(&t, &format!("kappa_{kappa:?}"))
     };
     let lattice = table(Some(0.5 - 1e-12)); // default κ, but without the recorded correction
     for k in [0.0, -1.0, -3.0] {
@@ -384,21 +390,7 @@ fn interface_repulsive_core_is_in_sigma_over_lambda_and_leaves_the_table() {
             &format!("[interface]\nkappa = 0.0\n{extra}"),
             1,
         );
-        let dir = common::out_dir(&format!("core_{tag}"));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("scene.toml");
-        std::fs::write(&path, &t).unwrap();
-        let loaded = pfsph::io::scene::load(&path).expect("scene loads");
-        let dx = loaded.scene.resolution.dx;
-        pfsph::cli::interface::pair_table(
-            loaded.scene.interface.as_ref().unwrap(),
-            &loaded.scene,
-            &path,
-            dx,
-            2,
-            true,
-        )
-        .expect("calibrates")
+        pair_table_of(&t, &format!("core_{tag}"))
     };
     let plain = table("", "none");
     let cored = table("repulsive_core = 0.9\n", "0.9");

@@ -527,24 +527,17 @@ pub fn run(args: &[String]) -> Result<()> {
             .with_context(|| format!("--dx: {} has no [resolution]", template_path.display()))?
             .insert("dx".into(), toml::Value::Float(dx));
     }
-    if let Some(k) = kappa {
+    // `--kappa K` and `--repulsive-core C` set keys of the template's `[interface]`.
+    for (option, key, value) in [
+        ("--kappa", "kappa", kappa),
+        ("--repulsive-core", "repulsive_core", core),
+    ] {
+        let Some(value) = value else { continue };
         template
             .get_mut("interface")
             .and_then(|r| r.as_table_mut())
-            .with_context(|| format!("--kappa: {} has no [interface]", template_path.display()))?
-            .insert("kappa".into(), toml::Value::Float(k));
-    }
-    if let Some(c) = core {
-        template
-            .get_mut("interface")
-            .and_then(|r| r.as_table_mut())
-            .with_context(|| {
-                format!(
-                    "--repulsive-core: {} has no [interface]",
-                    template_path.display()
-                )
-            })?
-            .insert("repulsive_core".into(), toml::Value::Float(c));
+            .with_context(|| format!("{option}: {} has no [interface]", template_path.display()))?
+            .insert(key.into(), toml::Value::Float(value));
     }
     let rows = whole_number(args, "--rows", 1, "a whole number of post rows ≥ 1")?;
     // `--rows N` and `--seed N` set keys of the template's `[geometry.medium]`.

@@ -137,8 +137,8 @@ pub struct SetupInfo {
     pub expected_steps: u64,
     /// Pair-wise force strengths s_ij (N/m per unit depth in 2D), if any.
     pub pairwise: Option<Vec<Vec<f64>>>,
-    /// Strength s_c of the phase-blind repulsive core between fluid particles (N/m per
-    /// unit depth in 2D); 0 without `interface.repulsive_core`.
+    /// Strength s_c of the phase-blind repulsive core on the fluid from every neighbour (N/m
+    /// per unit depth in 2D); 0 without `interface.repulsive_core`.
     pub repulsive_core: f64,
     /// Narrowest throat of the medium (m), if known.
     pub throat_min: Option<f64>,
@@ -607,15 +607,13 @@ pub fn setup<const D: usize>(loaded: &LoadedScene) -> Result<SceneSetup<D>, Setu
     } else {
         ViscosityMean::Arithmetic
     };
-    let mut repulsive_core = 0.0;
-    let pairwise: Option<Vec<Vec<f64>>> = match &s.interface {
+    let (pairwise, repulsive_core): (Option<Vec<Vec<f64>>>, f64) = match &s.interface {
         Some(iface) => {
             let t = crate::interface::pair_table(iface, s, file, dx, D, has_solid)?;
             notes.push(t.note);
-            repulsive_core = t.core;
-            Some(t.table)
+            (Some(t.table), t.core)
         }
-        None => None,
+        None => (None, 0.0),
     };
     let table = PhaseTable::new(phases, mean, pairwise.as_deref()).map_err(core_err("phases"))?;
 

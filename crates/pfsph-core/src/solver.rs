@@ -124,7 +124,7 @@ pub struct SolverConfig<const D: usize> {
     /// δr_i = −A h |v_i| Δt ∇C_i, applied after every step's forces
     /// ([`crate::physics::particle_shifting::run_shifts`]); 0 (the default) turns it off.
     pub shifting: f64,
-    /// Strength s_c of the phase-blind repulsive core between fluid particles
+    /// Strength s_c of the phase-blind repulsive core on the fluid from every neighbour
     /// ([`crate::physics::repulsive_core`]; N/m per unit depth in 2D, N in 3D); 0 (the
     /// default) adds nothing and skips the pass.
     pub repulsive_core: f64,

@@ -9,8 +9,8 @@
 //! * [`momentum`]: pressure, Morris viscous and Tartakovsky–Meakin pair-wise forces.
 //! * [`pairwise_force`]: the pair-wise force law and its virial.
 //! * [`particle_shifting`]: geometric relaxation of the initial arrangement.
-//! * [`repulsive_core`]: an optional phase-blind repulsion between fluid particles inside
-//!   h/3, added after the force pass.
+//! * [`repulsive_core`]: an optional phase-blind repulsion inside h/3 on the fluid from
+//!   every neighbour, added after the force pass.
 //! * [`yardsticks`]: the plain reference loop and the minimal pair loop that the step is
 //!   measured against.
 

@@ -52,11 +52,10 @@ pub fn core_virial(s_core: f64, h: f64, r: f64) -> f64 {
 }
 
 /// Add the core's acceleration F^core_i / m_i to `acc` for every owned fluid particle
-/// (`acc`, `kind` and `mass` over the owned particles, `pos` and `kind_all` over all
-/// particles, ghosts included), and return the force statistics of the updated
+/// (`acc` and `mass` over the owned particles, `pos` and `kind_all` over all particles,
+/// ghosts included), and return the force statistics of the updated
 /// accelerations (largest |a|² over fluid particles, any non-finite value). `h` is the
 /// support radius (m), `s_core` the strength (N/m per unit depth in 2D, N in 3D).
-#[allow(clippy::too_many_arguments)]
 pub fn add_core_accelerations<const D: usize>(
     pos: &[Vector<D>],
     kind_all: &[Kind],
