@@ -1,4 +1,5 @@
-//! `cargo xtask bench [--quick] [--json <file>] [--out <dir>]`: throughput of the step loop.
+//! `cargo xtask bench [--quick] [--ablation <text>] [--json <file>] [--out <dir>]`:
+//! throughput of the step loop.
 //!
 //! Named scenes (pfsph-core `scenes`): a single-phase body-force channel, a static
 //! two-phase drop (periodic box) and drainage in a Zhang et al. (2011) micromodel (the
@@ -14,7 +15,10 @@
 //! interleaved: the whole step over the minimal pair loop, and the plain reference loop over
 //! the whole step. Ablations (1 thread, interleaved step by step on identical scenes): the
 //! one-fluid channel against the same channel forced through the two-phase path, the drop
-//! with and without walls, and each `PassOptions` choice against the default on drainage.
+//! with and without walls, each `PassOptions` choice against the default on drainage,
+//! particle shifting fused and separate, and the repulsive core fused and separate.
+//! `--ablation <text>` runs only the ablations whose name contains `<text>` (and no
+//! throughput case).
 //!
 //! Writes `bench.json` (or `--json <file>`), `bench.md` (the tables) into `--out`
 //! (default `target/bench`) and prints the tables.
@@ -114,25 +118,44 @@ struct Row {
 /// Entry point.
 pub fn run(args: &[String]) -> Result<()> {
     let mut quick = false;
+    let mut only: Option<String> = None;
     let mut json: Option<PathBuf> = None;
     let mut out = PathBuf::from("target/bench");
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
             "--quick" => quick = true,
+            "--ablation" => {
+                only = Some(
+                    it.next()
+                        .context("--ablation needs a text (part of an ablation's name)")?
+                        .clone(),
+                )
+            }
             "--json" => json = Some(it.next().context("--json needs a file")?.into()),
             "--out" => out = it.next().context("--out needs a directory")?.into(),
             "--case" => {
                 let spec = it.next().context("--case needs a JSON case")?;
                 return child(serde_json::from_str(spec).context("parsing --case")?);
             }
-            other => bail!("unknown option `{other}` (use --quick, --json <file>, --out <dir>)"),
+            other => bail!(
+                "unknown option `{other}` (use --quick, --ablation <text>, --json <file>, --out <dir>)"
+            ),
+        }
+    }
+    let mut cases = plan(quick);
+    if let Some(text) = &only {
+        cases.retain(|c| matches!(c, Case::Ablation { name, .. } if name.contains(text.as_str())));
+        if cases.is_empty() {
+            bail!(
+                "--ablation `{text}`: no ablation's name contains it (they are: {})",
+                ablation_names(quick).join("; ")
+            );
         }
     }
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     let json = json.unwrap_or_else(|| out.join("bench.json"));
     let mut rows = Vec::new();
-    let cases = plan(quick);
     let total = cases.len();
     for (k, case) in cases.into_iter().enumerate() {
         eprintln!("[{}/{total}] {}", k + 1, serde_json::to_string(&case)?);
@@ -152,8 +175,11 @@ pub fn run(args: &[String]) -> Result<()> {
         rows.extend(got);
     }
     let cmd = format!(
-        "cargo xtask bench{}{}",
+        "cargo xtask bench{}{}{}",
         if quick { " --quick" } else { "" },
+        only.as_ref()
+            .map(|t| format!(" --ablation '{t}'"))
+            .unwrap_or_default(),
         if args.iter().any(|a| a == "--json") {
             format!(" --json {}", json.display())
         } else {
@@ -168,6 +194,17 @@ pub fn run(args: &[String]) -> Result<()> {
     println!("{md}");
     eprintln!("wrote {} and {}", json.display(), md_path.display());
     Ok(())
+}
+
+/// The names of the ablations of a run.
+fn ablation_names(quick: bool) -> Vec<String> {
+    plan(quick)
+        .into_iter()
+        .filter_map(|c| match c {
+            Case::Ablation { name, .. } => Some(name),
+            Case::Throughput { .. } => None,
+        })
+        .collect()
 }
 
 /// The cases of a run.
@@ -268,6 +305,18 @@ fn plan(quick: bool) -> Vec<Case> {
             var("A = 1, separate pass", "drainage", "sepshift", false),
         ],
     });
+    v.push(Case::Ablation {
+        name: "repulsive core on drainage".into(),
+        target,
+        threads: 1,
+        warm,
+        steps,
+        variants: vec![
+            var("no core (default)", "drainage", "default", false),
+            var("core, fused into the force pass", "drainage", "core", false),
+            var("core, separate pass", "drainage", "sepcore", false),
+        ],
+    });
     v
 }
 
@@ -296,10 +345,19 @@ fn spawn(case: &Case) -> Result<Vec<Row>> {
     Ok(serde_json::from_str(line)?)
 }
 
-/// Pass options and the in-run shifting coefficient of a variant's option list.
-fn options(spec: &str) -> Result<(PassOptions, f64)> {
+/// What a variant's option list sets: pass options, the in-run shifting coefficient, and
+/// whether the scene gets a repulsive core.
+struct VariantOptions {
+    pass: PassOptions,
+    shifting: f64,
+    core: bool,
+}
+
+/// The options of a variant's option list.
+fn options(spec: &str) -> Result<VariantOptions> {
     let mut o = PassOptions::default();
     let mut shifting = 0.0;
+    let mut core = false;
     for part in spec.split(',').filter(|s| !s.is_empty()) {
         match part {
             "default" => {}
@@ -319,10 +377,22 @@ fn options(spec: &str) -> Result<(PassOptions, f64)> {
                 shifting = 1.0;
                 o.fused_shift = false;
             }
+            // A repulsive core (`physics::repulsive_core`) as strong as the like-phase
+            // pair-wise strength: fused into the force pass (the default) or as its separate
+            // pass. Its cost is that of the pairs inside h/3, whatever the strength.
+            "core" => core = true,
+            "sepcore" => {
+                core = true;
+                o.fused_core = false;
+            }
             other => bail!("unknown pass option `{other}`"),
         }
     }
-    Ok((o, shifting))
+    Ok(VariantOptions {
+        pass: o,
+        shifting,
+        core,
+    })
 }
 
 /// A bench scene of about `target` particles.
@@ -539,9 +609,13 @@ fn measure(case: &Case) -> Result<Vec<Row>> {
             let mut solvers = Vec::new();
             for v in variants {
                 let mut s = build(&v.scene, *target)?;
-                let (o, shifting) = options(&v.options)?;
-                s.set_pass_options(o);
-                s.set_shifting(shifting)?;
+                let o = options(&v.options)?;
+                s.set_pass_options(o.pass);
+                s.set_shifting(o.shifting)?;
+                if o.core {
+                    let like = s.config().phases.s(0, 0);
+                    s.set_repulsive_core(like)?;
+                }
                 s.set_force_all_terms(v.force_all_terms);
                 for _ in 0..*warm {
                     s.step()?;
@@ -583,114 +657,117 @@ fn measure(case: &Case) -> Result<Vec<Row>> {
 fn tables(rows: &[Row], cmd: &str) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "Produced by `{cmd}`. Medians over the timed steps.\n");
-    let _ = writeln!(s, "### Throughput\n");
-    let _ = writeln!(
-        s,
-        "| scene | particles (fluid/solid) | threads | pairs/particle | median step (ms) | particle-steps/s | pair visits/s | ns/particle-step | split nbr/dens/forces/integ/bc (%) | peak B/particle | RSS B/particle |"
-    );
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|");
     let thr: Vec<&Row> = rows.iter().filter(|r| r.kind == "throughput").collect();
-    for r in &thr {
-        let p = &r.split;
+    // Only ablations were run (`--ablation`): no throughput tables.
+    if !thr.is_empty() {
+        let _ = writeln!(s, "### Throughput\n");
         let _ = writeln!(
             s,
-            "| {} | {} ({}/{}) | {} | {:.1} | {:.2} | {:.3e} | {:.3e} | {:.0} | {:.0}/{:.0}/{:.0}/{:.0}/{:.0} | {:.0} | {:.0} |",
-            r.scene,
-            r.particles,
-            r.fluid,
-            r.solid,
-            r.threads,
-            r.pairs_per_particle,
-            r.median_step_s * 1e3,
-            r.particle_steps_per_second,
-            r.pair_visits_per_second,
-            r.ns_per_particle_step,
-            100.0 * p.neighbour_search,
-            100.0 * p.density,
-            100.0 * p.forces,
-            100.0 * p.integration,
-            100.0 * p.boundaries,
-            r.peak_bytes_per_particle,
-            r.resident_bytes_per_particle
+            "| scene | particles (fluid/solid) | threads | pairs/particle | median step (ms) | particle-steps/s | pair visits/s | ns/particle-step | split nbr/dens/forces/integ/bc (%) | peak B/particle | RSS B/particle |"
         );
-    }
-    let _ = writeln!(s, "\n### Yardsticks (interleaved in the same process)\n");
-    let _ = writeln!(
-        s,
-        "| scene | particles | threads | step (ms) | minimal pair loop (ms) | step / minimal (target ≤ 2) | reference loop (ms) | reference / step |"
-    );
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
-    for r in &thr {
-        let _ = writeln!(
-            s,
-            "| {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} |",
-            r.scene,
-            r.particles,
-            r.threads,
-            r.yardstick_step_s * 1e3,
-            r.minimal_loop_s * 1e3,
-            r.step_over_minimal,
-            r.reference_loop_s * 1e3,
-            r.reference_over_step
-        );
-    }
-    let _ = writeln!(s, "\n### Scaling\n");
-    let _ = writeln!(
-        s,
-        "| scene | threads | ns/particle-step per size | max/min over sizes (target ≤ 1.2) |"
-    );
-    let _ = writeln!(s, "|---|---|---|---|");
-    let mut scenes_seen: Vec<&str> = Vec::new();
-    for r in &thr {
-        if !scenes_seen.contains(&r.scene.as_str()) {
-            scenes_seen.push(&r.scene);
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|");
+        for r in &thr {
+            let p = &r.split;
+            let _ = writeln!(
+                s,
+                "| {} | {} ({}/{}) | {} | {:.1} | {:.2} | {:.3e} | {:.3e} | {:.0} | {:.0}/{:.0}/{:.0}/{:.0}/{:.0} | {:.0} | {:.0} |",
+                r.scene,
+                r.particles,
+                r.fluid,
+                r.solid,
+                r.threads,
+                r.pairs_per_particle,
+                r.median_step_s * 1e3,
+                r.particle_steps_per_second,
+                r.pair_visits_per_second,
+                r.ns_per_particle_step,
+                100.0 * p.neighbour_search,
+                100.0 * p.density,
+                100.0 * p.forces,
+                100.0 * p.integration,
+                100.0 * p.boundaries,
+                r.peak_bytes_per_particle,
+                r.resident_bytes_per_particle
+            );
         }
-    }
-    for sc in &scenes_seen {
-        for t in [1, 2] {
-            let v: Vec<&&Row> = thr
-                .iter()
-                .filter(|r| r.scene == *sc && r.threads == t)
-                .collect();
-            if v.is_empty() {
-                continue;
+        let _ = writeln!(s, "\n### Yardsticks (interleaved in the same process)\n");
+        let _ = writeln!(
+            s,
+            "| scene | particles | threads | step (ms) | minimal pair loop (ms) | step / minimal (target ≤ 2) | reference loop (ms) | reference / step |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
+        for r in &thr {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} |",
+                r.scene,
+                r.particles,
+                r.threads,
+                r.yardstick_step_s * 1e3,
+                r.minimal_loop_s * 1e3,
+                r.step_over_minimal,
+                r.reference_loop_s * 1e3,
+                r.reference_over_step
+            );
+        }
+        let _ = writeln!(s, "\n### Scaling\n");
+        let _ = writeln!(
+            s,
+            "| scene | threads | ns/particle-step per size | max/min over sizes (target ≤ 1.2) |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|");
+        let mut scenes_seen: Vec<&str> = Vec::new();
+        for r in &thr {
+            if !scenes_seen.contains(&r.scene.as_str()) {
+                scenes_seen.push(&r.scene);
             }
-            let per: Vec<String> = v
-                .iter()
-                .map(|r| format!("{}: {:.0}", r.particles, r.ns_per_particle_step))
-                .collect();
-            let max = v.iter().map(|r| r.ns_per_particle_step).fold(0.0, f64::max);
-            let min = v
-                .iter()
-                .map(|r| r.ns_per_particle_step)
-                .fold(f64::INFINITY, f64::min);
-            let _ = writeln!(
-                s,
-                "| {} | {} | {} | {:.2} |",
-                sc,
-                t,
-                per.join(", "),
-                max / min
-            );
         }
-    }
-    let _ = writeln!(
-        s,
-        "\n| scene | particles | 2-thread speed-up (target ≥ 1.8) |"
-    );
-    let _ = writeln!(s, "|---|---|---|");
-    for r1 in thr.iter().filter(|r| r.threads == 1) {
-        if let Some(r2) = thr
-            .iter()
-            .find(|r| r.threads == 2 && r.scene == r1.scene && r.particles == r1.particles)
-        {
-            let _ = writeln!(
-                s,
-                "| {} | {} | {:.2} |",
-                r1.scene,
-                r1.particles,
-                r1.median_step_s / r2.median_step_s
-            );
+        for sc in &scenes_seen {
+            for t in [1, 2] {
+                let v: Vec<&&Row> = thr
+                    .iter()
+                    .filter(|r| r.scene == *sc && r.threads == t)
+                    .collect();
+                if v.is_empty() {
+                    continue;
+                }
+                let per: Vec<String> = v
+                    .iter()
+                    .map(|r| format!("{}: {:.0}", r.particles, r.ns_per_particle_step))
+                    .collect();
+                let max = v.iter().map(|r| r.ns_per_particle_step).fold(0.0, f64::max);
+                let min = v
+                    .iter()
+                    .map(|r| r.ns_per_particle_step)
+                    .fold(f64::INFINITY, f64::min);
+                let _ = writeln!(
+                    s,
+                    "| {} | {} | {} | {:.2} |",
+                    sc,
+                    t,
+                    per.join(", "),
+                    max / min
+                );
+            }
+        }
+        let _ = writeln!(
+            s,
+            "\n| scene | particles | 2-thread speed-up (target ≥ 1.8) |"
+        );
+        let _ = writeln!(s, "|---|---|---|");
+        for r1 in thr.iter().filter(|r| r.threads == 1) {
+            if let Some(r2) = thr
+                .iter()
+                .find(|r| r.threads == 2 && r.scene == r1.scene && r.particles == r1.particles)
+            {
+                let _ = writeln!(
+                    s,
+                    "| {} | {} | {:.2} |",
+                    r1.scene,
+                    r1.particles,
+                    r1.median_step_s / r2.median_step_s
+                );
+            }
         }
     }
     let _ = writeln!(
@@ -716,4 +793,30 @@ fn tables(rows: &[Row], cmd: &str) -> String {
         );
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_ablation_filter_that_matches_nothing_is_refused_with_the_names() {
+        let args = ["--ablation".to_string(), "no such thing".to_string()];
+        let e = run(&args).unwrap_err().to_string();
+        assert!(e.contains("--ablation `no such thing`"), "{e}");
+        assert!(e.contains("repulsive core on drainage"), "{e}");
+        let e = run(&["--ablation".to_string()]).unwrap_err().to_string();
+        assert!(e.contains("--ablation needs a text"), "{e}");
+    }
+
+    #[test]
+    fn the_core_variants_set_the_core_and_choose_its_pass() {
+        let fused = options("core").unwrap();
+        assert!(fused.core && fused.pass.fused_core && fused.shifting == 0.0);
+        let separate = options("sepcore").unwrap();
+        assert!(separate.core && !separate.pass.fused_core);
+        assert!(!options("default").unwrap().core);
+        let e = options("core,bogus").err().unwrap().to_string();
+        assert!(e.contains("unknown pass option `bogus`"), "{e}");
+    }
 }

@@ -1,7 +1,7 @@
 //! `cargo xtask <task>` (rust-analyzer's xtask pattern; aliased in `.cargo/config.toml`):
 //!
 //! * `validate [--quick | --full] [--out <dir>] [--jobs N]`: the drainage phase diagram;
-//! * `bench [--quick] [--json <file>]`: throughput benchmarks;
+//! * `bench [--quick] [--ablation <text>] [--json <file>]`: throughput benchmarks;
 //! * `converge [--quick] [--out <dir>] [--only <cases>]`: error against run time over
 //!   resolutions, h/Δx and kernels (Poiseuille, static drop σ, sessile drop θ);
 //! * `stress [--quick]`: the stability suite.
@@ -29,7 +29,7 @@ const TASKS: [(&str, &str); 4] = [
     ),
     (
         "bench",
-        "cargo xtask bench [--quick] [--json <file>] [--out <dir>]\n  throughput of the step loop (particle-steps/s, memory per particle, ablations)",
+        "cargo xtask bench [--quick] [--ablation <text>] [--json <file>] [--out <dir>]\n  throughput of the step loop (particle-steps/s, memory per particle, ablations; --ablation: only the ablations whose name contains <text>)",
     ),
     (
         "converge",

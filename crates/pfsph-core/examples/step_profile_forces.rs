@@ -53,6 +53,7 @@ fn pass<const PAIRWISE: bool, const VISCOUS: bool>(
         s.neighbour_list(),
         acc,
         None,
+        0.0,
         simd,
     )
 }

@@ -333,6 +333,19 @@ impl<const D: usize> std::fmt::Debug for Solver<D> {
     }
 }
 
+/// The repulsive core's strength must be finite and ≥ 0.
+fn check_repulsive_core(s_core: f64) -> Result<(), CoreError> {
+    if s_core.is_finite() && s_core >= 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(
+            "repulsive_core",
+            s_core,
+            "a finite, non-negative core strength (N/m in 2D, N in 3D)",
+        ))
+    }
+}
+
 fn invalid(name: &str, value: impl std::fmt::Display, expected: &str) -> CoreError {
     CoreError::InvalidParameter {
         name: name.into(),
@@ -498,13 +511,7 @@ impl<const D: usize> Solver<D> {
                 &format!("a shifting coefficient in [0, {MAX_SHIFTING}]"),
             ));
         }
-        if !(cfg.repulsive_core.is_finite() && cfg.repulsive_core >= 0.0) {
-            return Err(invalid(
-                "repulsive_core",
-                cfg.repulsive_core,
-                "a finite, non-negative core strength (N/m in 2D, N in 3D)",
-            ));
-        }
+        check_repulsive_core(cfg.repulsive_core)?;
         if cfg.guards.max_mach.is_nan() || cfg.guards.max_mach <= 0.0 {
             return Err(invalid(
                 "guards.max_mach",
@@ -695,6 +702,17 @@ impl<const D: usize> Solver<D> {
             ));
         }
         self.cfg.shifting = a;
+        Ok(())
+    }
+
+    /// Set the strength of the phase-blind repulsive core
+    /// ([`crate::physics::repulsive_core`]; N/m per unit depth in 2D, N in 3D; 0: none).
+    ///
+    /// # Errors
+    /// [`CoreError::InvalidParameter`] unless finite and ≥ 0 (the core is left as it was).
+    pub fn set_repulsive_core(&mut self, s_core: f64) -> Result<(), CoreError> {
+        check_repulsive_core(s_core)?;
+        self.cfg.repulsive_core = s_core;
         Ok(())
     }
 
@@ -1190,6 +1208,12 @@ impl<const D: usize> Solver<D> {
         // pass after the forces.
         let fused = run_shift
             .filter(|_| self.options.fused_shift && self.options.force_loop == ForceLoop::Blocked);
+        // The repulsive core: fused into the blocked loop where it has the pair-wise term and
+        // the option allows it; otherwise the separate pass after the forces.
+        let core_fused = self.cfg.repulsive_core > 0.0
+            && pairwise
+            && self.options.fused_core
+            && self.options.force_loop == ForceLoop::Blocked;
         if self.options.force_loop == ForceLoop::Blocked {
             // Packed force inputs over all particles (owned and ghosts).
             let p = &self.particles;
@@ -1213,18 +1237,23 @@ impl<const D: usize> Solver<D> {
             let packed = &self.packed;
             let simd = self.options.simd;
             let shift = fused.as_ref().map(|rs| (rs, &mut self.shift[..]));
+            let core = if core_fused {
+                self.cfg.repulsive_core
+            } else {
+                0.0
+            };
             self.force_stats = match (pairwise, viscous) {
                 (true, true) => accelerations_packed::<K, D, true, true>(
-                    &kernel, &params, packed, kind, mass, list, acc, shift, simd,
+                    &kernel, &params, packed, kind, mass, list, acc, shift, core, simd,
                 ),
                 (true, false) => accelerations_packed::<K, D, true, false>(
-                    &kernel, &params, packed, kind, mass, list, acc, shift, simd,
+                    &kernel, &params, packed, kind, mass, list, acc, shift, core, simd,
                 ),
                 (false, true) => accelerations_packed::<K, D, false, true>(
-                    &kernel, &params, packed, kind, mass, list, acc, shift, simd,
+                    &kernel, &params, packed, kind, mass, list, acc, shift, core, simd,
                 ),
                 (false, false) => accelerations_packed::<K, D, false, false>(
-                    &kernel, &params, packed, kind, mass, list, acc, shift, simd,
+                    &kernel, &params, packed, kind, mass, list, acc, shift, core, simd,
                 ),
             };
         } else {
@@ -1264,7 +1293,7 @@ impl<const D: usize> Solver<D> {
                 }
             };
         }
-        if self.cfg.repulsive_core > 0.0 {
+        if self.cfg.repulsive_core > 0.0 && !core_fused {
             let p = &mut self.particles;
             self.force_stats = crate::physics::repulsive_core::add_core_accelerations(
                 &p.pos,

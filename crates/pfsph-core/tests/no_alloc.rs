@@ -89,6 +89,7 @@ fn step_does_not_allocate_after_warm_up() {
         force_loop: ForceLoop::Scalar,
         simd: false,
         fused_shift: false,
+        fused_core: false,
     };
     for threads in [1usize, 2] {
         let pool = rayon::ThreadPoolBuilder::new()

@@ -234,3 +234,65 @@ fn the_fused_shift_is_bitwise_the_separate_pass() {
         }
     }
 }
+
+/// The repulsive core fused into the blocked force pass (`PassOptions::fused_core`, the
+/// default) is bitwise the separate pass `repulsive_core::add_core_accelerations`, its
+/// oracle: two-fluid scenes with and without walls, with and without the fused shift, on
+/// the AVX2 twins and on the baseline code; and the core moves the particles (so the
+/// comparison is not empty).
+#[test]
+fn the_fused_core_is_bitwise_the_separate_pass() {
+    use pfsph_core::physics::PassOptions;
+    use pfsph_core::scenes::{channel_2d, drop_2d};
+    type Build = fn() -> Solver<2>;
+    let scenes: [(&str, Build); 2] = [
+        ("two-phase channel", || {
+            channel_2d(40, 40, 1e-5, true).unwrap()
+        }),
+        ("drop between walls", || drop_2d(48, 1e-5, true).unwrap()),
+    ];
+    for (name, build) in scenes {
+        for (simd, shifting) in [(true, 1.0), (false, 1.0), (true, 0.0)] {
+            let run = |core: bool, fused: bool| {
+                let mut s = build();
+                s.set_shifting(shifting).unwrap();
+                // A core as strong as the like-phase pair-wise strength.
+                let s_core = if core { s.config().phases.s(0, 0) } else { 0.0 };
+                assert!(
+                    s_core > 0.0 || !core,
+                    "{name}: the scene has no pair-wise term"
+                );
+                s.set_repulsive_core(s_core).unwrap();
+                s.set_pass_options(PassOptions {
+                    simd,
+                    fused_core: fused,
+                    ..PassOptions::default()
+                });
+                for _ in 0..60 {
+                    s.step().unwrap();
+                }
+                (s.particles().pos.clone(), s.particles().vel.clone())
+            };
+            let fused = run(true, true);
+            assert!(
+                fused == run(true, false),
+                "{name}, simd {simd}, shifting {shifting}: fused and separate cores differ"
+            );
+            assert!(
+                fused.0 != run(false, true).0,
+                "{name}, simd {simd}, shifting {shifting}: the core moved nothing"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_negative_or_non_finite_core_is_refused_by_name() {
+    let mut s = pfsph_core::scenes::drop_2d(16, 1e-5, false).unwrap();
+    for bad in [-1.0, f64::NAN, f64::INFINITY] {
+        let e = s.set_repulsive_core(bad).unwrap_err().to_string();
+        assert!(e.contains("repulsive_core"), "{e}");
+        assert!(e.contains("non-negative"), "{e}");
+    }
+    assert_eq!(s.config().repulsive_core, 0.0, "a refused core is not kept");
+}

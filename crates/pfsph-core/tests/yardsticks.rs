@@ -126,6 +126,7 @@ fn all_options() -> Vec<PassOptions> {
                         force_loop,
                         simd,
                         fused_shift: true,
+                        fused_core: true,
                     });
                 }
             }

@@ -66,6 +66,11 @@ pub struct PassOptions {
     /// [`particle_shifting::run_shifts`], which the other force loops always use). Same
     /// shifts bitwise.
     pub fused_shift: bool,
+    /// With a repulsive core ([`repulsive_core`]), the pair-wise term and the blocked force
+    /// loop: accumulate the core in the force pass ([`momentum::accelerations_packed`] with
+    /// a core; `false`: the separate pass [`repulsive_core::add_core_accelerations`], which
+    /// the other force loops always use). Same accelerations bitwise.
+    pub fused_core: bool,
 }
 
 impl Default for PassOptions {
@@ -76,6 +81,7 @@ impl Default for PassOptions {
             force_loop: ForceLoop::Blocked,
             simd: true,
             fused_shift: true,
+            fused_core: true,
         }
     }
 }

@@ -22,7 +22,9 @@
 //! last block is padded with the particle itself (r = 0, zero contribution). The sums differ
 //! from a single-accumulator loop only in summation order. Without the pair-wise term the
 //! block is called out of line (see the documentation of `block`: that is what gets it
-//! vectorised 4-wide). [`accelerations`] (one pair at a
+//! vectorised 4-wide). The optional repulsive core ([`super::repulsive_core`]) and the
+//! in-run particle shift are fused into this loop as monomorphisations of their own (see
+//! [`accelerations_packed`]). [`accelerations`] (one pair at a
 //! time, separate arrays) and [`accelerations_generic`] (runtime branches on the scene's
 //! terms) are kept as ablation baselines, [`accelerations_reference`] as the O(N²) oracle.
 
@@ -169,6 +171,15 @@ impl<const D: usize> PackedParticle<D> {
 /// The two cases are separate monomorphisations: without a shift the loop is the one it
 /// was.
 ///
+/// With `core` > 0 and the pair-wise term (`PAIRWISE`), also the phase-blind repulsive core
+/// of strength `core` ([`super::repulsive_core`]; N/m per unit depth in 2D, N in 3D), fused
+/// into the pair loop: the block already has r_ij² and cos(3πr_ij/2h), so the core costs
+/// the test r² < (h/3)² per pair and the accumulation of the few pairs inside. It is
+/// accumulated on its own, in row order, and added to the acceleration after it as
+/// F^core_i/m_i: bitwise the separate pass [`super::repulsive_core::add_core_accelerations`]
+/// (its test oracle). Without the pair-wise term `core` is ignored (the solver then runs
+/// the separate pass). `core` = 0 runs the loop it was.
+///
 /// # Panics
 /// If `out` and `acc` differ in length.
 #[allow(clippy::too_many_arguments)]
@@ -186,25 +197,40 @@ pub fn accelerations_packed<
     list: &NeighbourList,
     acc: &mut [Vector<D>],
     shift: Option<(&RunShift, &mut [Vector<D>])>,
+    core: f64,
     simd: bool,
 ) -> ForceStats {
     let args = (kernel, params, packed, kind, mass, list);
-    match shift {
-        Some((rs, out)) => {
+    let fused_core = PAIRWISE && core > 0.0;
+    match (shift, fused_core) {
+        (Some((rs, out)), false) => {
             assert_eq!(out.len(), acc.len(), "one shift per acceleration");
-            packed_pass::<K, D, PAIRWISE, VISCOUS, true>(args, acc, (rs, out), simd)
+            packed_pass::<K, D, PAIRWISE, VISCOUS, true, false>(args, acc, (rs, out), 0.0, simd)
         }
-        None => packed_pass::<K, D, PAIRWISE, VISCOUS, false>(
+        (Some((rs, out)), true) => {
+            assert_eq!(out.len(), acc.len(), "one shift per acceleration");
+            packed_pass::<K, D, PAIRWISE, VISCOUS, true, true>(args, acc, (rs, out), core, simd)
+        }
+        (None, false) => packed_pass::<K, D, PAIRWISE, VISCOUS, false, false>(
             args,
             acc,
             (&RunShift::OFF, &mut []),
+            0.0,
+            simd,
+        ),
+        (None, true) => packed_pass::<K, D, PAIRWISE, VISCOUS, false, true>(
+            args,
+            acc,
+            (&RunShift::OFF, &mut []),
+            core,
             simd,
         ),
     }
 }
 
 /// The packed force pass, with the fused shift when `SHIFT` (then `shift.1` has the length
-/// of `acc`; otherwise it is empty).
+/// of `acc`; otherwise it is empty) and the fused repulsive core of strength `core` when
+/// `CORE`.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn packed_pass<
@@ -213,6 +239,7 @@ fn packed_pass<
     const PAIRWISE: bool,
     const VISCOUS: bool,
     const SHIFT: bool,
+    const CORE: bool,
 >(
     (kernel, params, packed, kind, mass, list): (
         &K,
@@ -224,11 +251,22 @@ fn packed_pass<
     ),
     acc: &mut [Vector<D>],
     (rs, shift): (&RunShift, &mut [Vector<D>]),
+    core: f64,
     simd: bool,
 ) -> ForceStats {
     let wide = super::avx2(simd);
     let chunk_of = |chunk: usize, a_c: &mut [Vector<D>], s_c: &mut [Vector<D>]| {
-        let args = (kernel, params, packed, kind, mass, list, chunk * CHUNK, a_c);
+        let args = (
+            kernel,
+            params,
+            packed,
+            kind,
+            mass,
+            list,
+            chunk * CHUNK,
+            a_c,
+            core,
+        );
         #[cfg(target_arch = "x86_64")]
         if wide {
             // SAFETY: the only precondition of a `#[target_feature(enable = "avx2")]`
@@ -236,10 +274,12 @@ fn packed_pass<
             // The AVX2 twin is the same code with 4-wide registers: it gives bitwise
             // the same results (no FMA contraction) and measured 20–25 % faster
             // (docs/benchmarks.md).
-            return unsafe { force_chunk_avx2::<K, D, PAIRWISE, VISCOUS, SHIFT>(args, rs, s_c) };
+            return unsafe {
+                force_chunk_avx2::<K, D, PAIRWISE, VISCOUS, SHIFT, CORE>(args, rs, s_c)
+            };
         }
         let _ = wide;
-        force_chunk::<K, D, PAIRWISE, VISCOUS, SHIFT, false>(args, rs, s_c)
+        force_chunk::<K, D, PAIRWISE, VISCOUS, SHIFT, CORE, false>(args, rs, s_c)
     };
     if SHIFT {
         acc.par_chunks_mut(CHUNK)
@@ -256,7 +296,7 @@ fn packed_pass<
 }
 
 /// Arguments of one chunk of the force pass: kernel, params, packed inputs, kinds, masses,
-/// list, first row, accelerations of the chunk.
+/// list, first row, accelerations of the chunk, strength of the repulsive core.
 type ForceChunk<'a, 'b, K, const D: usize> = (
     &'a K,
     &'a ForceParams<'b, D>,
@@ -266,10 +306,11 @@ type ForceChunk<'a, 'b, K, const D: usize> = (
     &'a NeighbourList,
     usize,
     &'a mut [Vector<D>],
+    f64,
 );
 
 /// One chunk of [`accelerations_packed`] (`SHIFT`: with the shifts of its rows into
-/// `s_c`); `WIDE`: this is the body of the AVX2 twin (see
+/// `s_c`; `CORE`: with the repulsive core); `WIDE`: this is the body of the AVX2 twin (see
 /// [`block`]).
 #[inline(always)]
 fn force_chunk<
@@ -278,9 +319,10 @@ fn force_chunk<
     const PAIRWISE: bool,
     const VISCOUS: bool,
     const SHIFT: bool,
+    const CORE: bool,
     const WIDE: bool,
 >(
-    (kernel, params, packed, kind, mass, list, i0, a_c): ForceChunk<'_, '_, K, D>,
+    (kernel, params, packed, kind, mass, list, i0, a_c, core): ForceChunk<'_, '_, K, D>,
     rs: &RunShift,
     s_c: &mut [Vector<D>],
 ) -> ForceStats {
@@ -297,7 +339,8 @@ fn force_chunk<
             continue;
         }
         let mut lanes = ShiftLanes::<D>::default();
-        let f = pair_sum::<K, D, PAIRWISE, VISCOUS, SHIFT, WIDE>(
+        let mut f_core = [0.0f64; D];
+        let f = pair_sum::<K, D, PAIRWISE, VISCOUS, SHIFT, CORE, WIDE>(
             kernel,
             params,
             packed,
@@ -306,8 +349,13 @@ fn force_chunk<
             k_cos,
             tiny,
             &mut lanes,
+            (core, &mut f_core),
         );
-        let a = Vector::<D>::from_fn(|a, _| f[a]) / mass[i] + params.g;
+        let mut a = Vector::<D>::from_fn(|a, _| f[a]) / mass[i] + params.g;
+        if CORE {
+            // As the separate pass adds it: a_i += F^core_i / m_i.
+            a += Vector::<D>::from_fn(|a, _| f_core[a]) / mass[i];
+        }
         stats.record(a.norm_squared());
         *a_i = a;
         if SHIFT {
@@ -327,18 +375,21 @@ fn force_chunk_avx2<
     const PAIRWISE: bool,
     const VISCOUS: bool,
     const SHIFT: bool,
+    const CORE: bool,
 >(
     args: ForceChunk<'_, '_, K, D>,
     rs: &RunShift,
     s_c: &mut [Vector<D>],
 ) -> ForceStats {
-    force_chunk::<K, D, PAIRWISE, VISCOUS, SHIFT, true>(args, rs, s_c)
+    force_chunk::<K, D, PAIRWISE, VISCOUS, SHIFT, CORE, true>(args, rs, s_c)
 }
 
 /// Σ_j over the row of particle `i` of the pressure, viscous and pair-wise pair forces, in
 /// blocks of [`LANES`] (see the module documentation and [`block`]). `WIDE`: called from
 /// an AVX2 twin (only where [`super::avx2`] said yes). With `SHIFT` the row's
-/// particle-shifting sums go into `lanes` (untouched without).
+/// particle-shifting sums go into `lanes` (untouched without). With `CORE` (and
+/// `PAIRWISE`) the repulsive core of strength `core.0` over the row goes into `core.1`,
+/// pair by pair in row order (untouched without).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn pair_sum<
@@ -347,6 +398,7 @@ pub(crate) fn pair_sum<
     const PAIRWISE: bool,
     const VISCOUS: bool,
     const SHIFT: bool,
+    const CORE: bool,
     const WIDE: bool,
 >(
     kernel: &K,
@@ -357,6 +409,7 @@ pub(crate) fn pair_sum<
     k_cos: f64,
     tiny: f64,
     lanes: &mut ShiftLanes<D>,
+    core: (f64, &mut [f64; D]),
 ) -> [f64; D] {
     let me = &packed[i];
     let table = me.phase as usize * MAX_PHASES;
@@ -370,24 +423,29 @@ pub(crate) fn pair_sum<
         v_row: params.visc[table..table + MAX_PHASES].try_into().unwrap(),
         k_cos,
         tiny,
+        core: core.0,
+        core_r2: super::repulsive_core::core_r2_cut(kernel.h()),
     };
     let mut acc = [[0.0f64; LANES]; D];
+    let f_core = core.1;
     let blocks = row.chunks_exact(LANES);
     let rest = blocks.remainder();
     for blk in blocks {
         let js: [usize; LANES] = std::array::from_fn(|l| blk[l] as usize);
-        block::<K, D, PAIRWISE, VISCOUS, SHIFT, WIDE>(&ctx, &js, &mut acc, lanes);
+        block::<K, D, PAIRWISE, VISCOUS, SHIFT, CORE, WIDE>(&ctx, &js, &mut acc, lanes, f_core);
     }
     if !rest.is_empty() {
+        // Padded with the particle itself: r = 0, which the core's factor also gives 0.
         let js: [usize; LANES] =
             std::array::from_fn(|l| if l < rest.len() { rest[l] as usize } else { i });
-        block::<K, D, PAIRWISE, VISCOUS, SHIFT, WIDE>(&ctx, &js, &mut acc, lanes);
+        block::<K, D, PAIRWISE, VISCOUS, SHIFT, CORE, WIDE>(&ctx, &js, &mut acc, lanes, f_core);
     }
     std::array::from_fn(|a| (acc[a][0] + acc[a][1]) + (acc[a][2] + acc[a][3]))
 }
 
 /// What every block of one row shares: kernel, packed inputs, the row's own particle, its
-/// rows of the pair tables, the cosine's wavenumber and the division guard.
+/// rows of the pair tables, the cosine's wavenumber, the division guard, and the repulsive
+/// core's strength and r² pre-cut.
 struct BlockCtx<'a, K, const D: usize> {
     kernel: &'a K,
     packed: &'a [PackedParticle<D>],
@@ -396,6 +454,8 @@ struct BlockCtx<'a, K, const D: usize> {
     v_row: &'a [f64; MAX_PHASES],
     k_cos: f64,
     tiny: f64,
+    core: f64,
+    core_r2: f64,
 }
 
 /// One block of a row. With the pair-wise term the block is inlined into the row loop (in
@@ -415,17 +475,21 @@ fn block<
     const PAIRWISE: bool,
     const VISCOUS: bool,
     const SHIFT: bool,
+    const CORE: bool,
     const WIDE: bool,
 >(
     ctx: &BlockCtx<'_, K, D>,
     js: &[usize; LANES],
     acc: &mut [[f64; LANES]; D],
     lanes: &mut ShiftLanes<D>,
+    f_core: &mut [f64; D],
 ) {
     if PAIRWISE {
-        pair_block::<K, D, PAIRWISE, VISCOUS, SHIFT>(ctx, js, acc, lanes);
+        pair_block::<K, D, PAIRWISE, VISCOUS, SHIFT, CORE>(ctx, js, acc, lanes, f_core);
         return;
     }
+    // The core is fused only with the pair-wise term (it needs the block's cosine).
+    let _ = f_core;
     #[cfg(target_arch = "x86_64")]
     if WIDE {
         // SAFETY: `WIDE` is only set in the AVX2 twin, which runs only where `super::avx2`
@@ -450,7 +514,7 @@ fn pair_block_base<
     acc: &mut [[f64; LANES]; D],
     lanes: &mut ShiftLanes<D>,
 ) {
-    pair_block::<K, D, PAIRWISE, VISCOUS, SHIFT>(ctx, js, acc, lanes);
+    pair_block::<K, D, PAIRWISE, VISCOUS, SHIFT, false>(ctx, js, acc, lanes, &mut [0.0; D]);
 }
 
 /// [`pair_block`] out of line, compiled for AVX2 (same results bitwise: no FMA contraction).
@@ -469,11 +533,13 @@ fn pair_block_avx2<
     acc: &mut [[f64; LANES]; D],
     lanes: &mut ShiftLanes<D>,
 ) {
-    pair_block::<K, D, PAIRWISE, VISCOUS, SHIFT>(ctx, js, acc, lanes);
+    pair_block::<K, D, PAIRWISE, VISCOUS, SHIFT, false>(ctx, js, acc, lanes, &mut [0.0; D]);
 }
 
 /// One block of [`LANES`] pairs: gather, then lane-wise arithmetic into `acc` (and with
-/// `SHIFT` the shifting sums into `lanes`, with the same F(r) and r_ij).
+/// `SHIFT` the shifting sums into `lanes`, with the same F(r) and r_ij; with `CORE` the
+/// repulsive core into `f_core`, with the same r_ij² and cosine, lane by lane after the
+/// lane-wise loop so that it keeps the separate pass's order).
 #[inline(always)]
 fn pair_block<
     K: Kernel<D>,
@@ -481,11 +547,13 @@ fn pair_block<
     const PAIRWISE: bool,
     const VISCOUS: bool,
     const SHIFT: bool,
+    const CORE: bool,
 >(
     ctx: &BlockCtx<'_, K, D>,
     js: &[usize; LANES],
     acc: &mut [[f64; LANES]; D],
     lanes: &mut ShiftLanes<D>,
+    f_core: &mut [f64; D],
 ) {
     let BlockCtx {
         kernel,
@@ -495,7 +563,12 @@ fn pair_block<
         v_row,
         k_cos,
         tiny,
+        core,
+        core_r2,
     } = *ctx;
+    let mut r2s = [0.0f64; LANES];
+    let mut rs = [0.0f64; LANES];
+    let mut coss = [0.0f64; LANES];
     let mut d = [[0.0f64; LANES]; D];
     let mut dv = [[0.0f64; LANES]; D];
     let mut pj = [0.0f64; LANES];
@@ -539,7 +612,11 @@ fn pair_block<
         let mut coef = -(me.p_over_n2 + pj[l]) * fw;
         if PAIRWISE {
             // Listed pairs have r ≤ h, so the profile needs no cut-off test here.
-            coef += sc[l] * cos_0_to_3pi_2(k_cos * r) * inv_r;
+            let cos = cos_0_to_3pi_2(k_cos * r);
+            coef += sc[l] * cos * inv_r;
+            if CORE {
+                (r2s[l], rs[l], coss[l]) = (r2, r, cos);
+            }
         }
         for a in 0..D {
             acc[a][l] += d[a][l] * coef;
@@ -552,6 +629,18 @@ fn pair_block<
         }
         if SHIFT {
             lanes.add(l, &d, fw * sn[l], other[l]);
+        }
+    }
+    if PAIRWISE && CORE {
+        // The separate pass's arithmetic: F += d · s_c cos(kr)/r for r² under the pre-cut.
+        for l in 0..LANES {
+            if r2s[l] < core_r2 {
+                let fac =
+                    super::repulsive_core::core_factor_of_cos(core, k_cos * rs[l], rs[l], coss[l]);
+                for a in 0..D {
+                    f_core[a] += d[a][l] * fac;
+                }
+            }
         }
     }
 }

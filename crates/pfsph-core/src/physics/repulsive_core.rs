@@ -20,10 +20,14 @@
 //! of [`core_virial`], which the mechanical-pressure readings (pfsph-calibrate) add to the
 //! pair-wise force's.
 //!
-//! The pass runs after the force pass of [`super::momentum`], only where a scene sets a
-//! core (the force loops, and every scene without one, are untouched); it gathers over the
-//! same neighbour list in the same row order, so it is bitwise deterministic whatever the
-//! thread count. [`core_accelerations_reference`] is its O(N²) oracle.
+//! The solver runs it only where a scene sets a core (every scene without one runs the
+//! force loop it ran before). With the blocked force loop and the pair-wise term it is
+//! fused into the force pass ([`super::momentum::accelerations_packed`] with a core),
+//! which already has r_ij² and cos(3πr_ij/2h) for every pair; otherwise
+//! [`add_core_accelerations`] runs as a separate pass after the forces. Both gather over
+//! the same neighbour list in the same row order with the same arithmetic, so the two are
+//! bitwise the same (the fused one's test oracle) and deterministic whatever the thread
+//! count. [`core_accelerations_reference`] is the O(N²) oracle of both.
 
 use super::CHUNK;
 use super::momentum::ForceStats;
@@ -37,11 +41,25 @@ use rayon::prelude::*;
 #[inline(always)]
 fn core_factor(s_core: f64, k: f64, r: f64) -> f64 {
     let u = k * r;
+    core_factor_of_cos(s_core, u, r, cos_0_to_3pi_2(u))
+}
+
+/// [`core_factor`] from u = kr and its cosine `cos` = `cos_0_to_3pi_2(u)` already at hand
+/// (the fused force pass has them): s_c cos/r for r > 0 and u < π/2, else 0.
+#[inline(always)]
+pub(crate) fn core_factor_of_cos(s_core: f64, u: f64, r: f64, cos: f64) -> f64 {
     if r > 0.0 && u < std::f64::consts::FRAC_PI_2 {
-        s_core * cos_0_to_3pi_2(u) / r
+        s_core * cos / r
     } else {
         0.0
     }
+}
+
+/// The r² pre-cut of the core's pairs for support radius `h`: a hair wider than (h/3)², so
+/// that it skips no pair that [`core_factor`] gives a force.
+#[inline(always)]
+pub(crate) fn core_r2_cut(h: f64) -> f64 {
+    (h / 3.0) * (h / 3.0) * (1.0 + 1e-9)
 }
 
 /// Pair virial r·F^core(r) = s_c r max(cos(3πr/2h), 0) (J per unit depth in 2D) of a pair at
@@ -68,7 +86,7 @@ pub fn add_core_accelerations<const D: usize>(
     let k = 1.5 * std::f64::consts::PI / h;
     // Only pairs inside h/3 (a few of a row's neighbours) reach the square root: the cut on
     // r² is a hair wider than `core_factor`'s own, so it skips no pair that contributes.
-    let r2_cut = (h / 3.0) * (h / 3.0) * (1.0 + 1e-9);
+    let r2_cut = core_r2_cut(h);
     acc.par_chunks_mut(CHUNK)
         .enumerate()
         .map(|(c, a_c)| {

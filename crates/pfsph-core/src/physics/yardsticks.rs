@@ -288,7 +288,7 @@ fn minimal_typed<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCO
                 } else {
                     *s = w0 + density_sum(&kernel, packed, i, row);
                     if kind[i] == Kind::Fluid {
-                        *f = pair_sum::<K, D, PAIRWISE, VISCOUS, false, false>(
+                        *f = pair_sum::<K, D, PAIRWISE, VISCOUS, false, false, false>(
                             &kernel,
                             &params,
                             packed,
@@ -297,6 +297,7 @@ fn minimal_typed<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCO
                             k_cos,
                             tiny,
                             &mut ShiftLanes::default(),
+                            (0.0, &mut [0.0; D]),
                         );
                     }
                 }
