@@ -109,6 +109,17 @@ fn step_does_not_allocate_after_warm_up() {
                 fused_shift: false,
                 ..PassOptions::default()
             });
+            // The repulsive core, fused into the force pass and as its separate pass.
+            let cored = |fused_core: bool| {
+                let mut s = drop_2d(48, 1e-5, true).unwrap();
+                let like = s.config().phases.s(0, 0);
+                s.set_repulsive_core(like).unwrap();
+                s.set_pass_options(PassOptions {
+                    fused_core,
+                    ..PassOptions::default()
+                });
+                s
+            };
             let mut generic = channel_2d(40, 40, 1e-5, true).unwrap();
             generic.set_pass_options(PassOptions {
                 force_loop: ForceLoop::Generic,
@@ -127,6 +138,8 @@ fn step_does_not_allocate_after_warm_up() {
                 ("generic force loop", generic),
                 ("two-phase channel with shifting", shifted),
                 ("two-phase channel, separate shift pass", separate),
+                ("drop between walls with a fused core", cored(true)),
+                ("drop between walls, separate core pass", cored(false)),
             ]
         });
         for (name, mut solver) in scenes {
