@@ -193,21 +193,26 @@ fn shifting_is_bitwise_the_same_on_one_and_two_threads() {
 /// bitwise the separate pass `particle_shifting::run_shifts`, its oracle: two-fluid scenes
 /// with walls (the solid tag and the solids' 1/n₀ weight) and with and without the
 /// pair-wise term's inlined block, on the AVX2 twins and on the baseline code.
+/// A scene of the fused-pass tests: its name and how to build it.
+type Build = (&'static str, fn() -> Solver<2>);
+
+/// The two-phase channel, the one-fluid channel and the two-phase drop between walls.
+const FUSED_PASS_SCENES: [Build; 3] = [
+    ("two-phase channel", || {
+        pfsph_core::scenes::channel_2d(40, 40, 1e-5, true).unwrap()
+    }),
+    ("one-fluid channel", || {
+        pfsph_core::scenes::channel_2d(40, 40, 1e-5, false).unwrap()
+    }),
+    ("drop between walls", || {
+        pfsph_core::scenes::drop_2d(48, 1e-5, true).unwrap()
+    }),
+];
+
 #[test]
 fn the_fused_shift_is_bitwise_the_separate_pass() {
     use pfsph_core::physics::PassOptions;
-    use pfsph_core::scenes::{channel_2d, drop_2d};
-    type Build = fn() -> Solver<2>;
-    let scenes: [(&str, Build); 3] = [
-        ("two-phase channel", || {
-            channel_2d(40, 40, 1e-5, true).unwrap()
-        }),
-        ("one-fluid channel", || {
-            channel_2d(40, 40, 1e-5, false).unwrap()
-        }),
-        ("drop between walls", || drop_2d(48, 1e-5, true).unwrap()),
-    ];
-    for (name, build) in scenes {
+    for (name, build) in FUSED_PASS_SCENES {
         for simd in [true, false] {
             let run = |shifting: f64, fused: bool| {
                 let mut s = build();
@@ -239,29 +244,25 @@ fn the_fused_shift_is_bitwise_the_separate_pass() {
 /// default) is bitwise the separate pass `repulsive_core::add_core_accelerations`, its
 /// oracle: two-fluid scenes with and without walls, with and without the fused shift, on
 /// the AVX2 twins and on the baseline code; and the core moves the particles (so the
-/// comparison is not empty).
+/// comparison is not empty), in the one-fluid channel too.
 #[test]
 fn the_fused_core_is_bitwise_the_separate_pass() {
     use pfsph_core::physics::PassOptions;
-    use pfsph_core::scenes::{channel_2d, drop_2d};
-    type Build = fn() -> Solver<2>;
-    let scenes: [(&str, Build); 2] = [
-        ("two-phase channel", || {
-            channel_2d(40, 40, 1e-5, true).unwrap()
-        }),
-        ("drop between walls", || drop_2d(48, 1e-5, true).unwrap()),
-    ];
-    for (name, build) in scenes {
+    // The one-fluid channel has no pair-wise term: its core runs the separate pass whatever
+    // the option, which checks that the core acts there too.
+    for (name, build) in FUSED_PASS_SCENES {
         for (simd, shifting) in [(true, 1.0), (false, 1.0), (true, 0.0)] {
             let run = |core: bool, fused: bool| {
                 let mut s = build();
                 s.set_shifting(shifting).unwrap();
-                // A core as strong as the like-phase pair-wise strength.
-                let s_core = if core { s.config().phases.s(0, 0) } else { 0.0 };
-                assert!(
-                    s_core > 0.0 || !core,
-                    "{name}: the scene has no pair-wise term"
-                );
+                // A core as strong as the like-phase pair-wise strength (1 µN/m in the
+                // one-fluid channel, which has none).
+                let like = s.config().phases.s(0, 0);
+                let s_core = match (core, like > 0.0) {
+                    (false, _) => 0.0,
+                    (true, true) => like,
+                    (true, false) => 1e-6,
+                };
                 s.set_repulsive_core(s_core).unwrap();
                 s.set_pass_options(PassOptions {
                     simd,
