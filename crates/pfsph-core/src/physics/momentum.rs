@@ -328,6 +328,7 @@ fn force_chunk<
 ) -> ForceStats {
     let k_cos = 1.5 * std::f64::consts::PI / kernel.h();
     let tiny = 1e-12 * kernel.h();
+    let core_r2 = super::repulsive_core::core_r2_cut(kernel.h());
     let mut stats = ForceStats::default();
     for (k, a_i) in a_c.iter_mut().enumerate() {
         let i = i0 + k;
@@ -349,7 +350,7 @@ fn force_chunk<
             k_cos,
             tiny,
             &mut lanes,
-            (core, &mut f_core),
+            (core, core_r2, &mut f_core),
         );
         let mut a = Vector::<D>::from_fn(|a, _| f[a]) / mass[i] + params.g;
         if CORE {
@@ -388,8 +389,8 @@ fn force_chunk_avx2<
 /// blocks of [`LANES`] (see the module documentation and [`block`]). `WIDE`: called from
 /// an AVX2 twin (only where [`super::avx2`] said yes). With `SHIFT` the row's
 /// particle-shifting sums go into `lanes` (untouched without). With `CORE` (and
-/// `PAIRWISE`) the repulsive core of strength `core.0` over the row goes into `core.1`,
-/// pair by pair in row order (untouched without).
+/// `PAIRWISE`) the repulsive core of strength `core.0` over the row's pairs with r² under
+/// `core.1` goes into `core.2`, pair by pair in row order (untouched without).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn pair_sum<
@@ -409,7 +410,7 @@ pub(crate) fn pair_sum<
     k_cos: f64,
     tiny: f64,
     lanes: &mut ShiftLanes<D>,
-    core: (f64, &mut [f64; D]),
+    core: (f64, f64, &mut [f64; D]),
 ) -> [f64; D] {
     let me = &packed[i];
     let table = me.phase as usize * MAX_PHASES;
@@ -424,10 +425,10 @@ pub(crate) fn pair_sum<
         k_cos,
         tiny,
         core: core.0,
-        core_r2: super::repulsive_core::core_r2_cut(kernel.h()),
+        core_r2: core.1,
     };
     let mut acc = [[0.0f64; LANES]; D];
-    let f_core = core.1;
+    let f_core = core.2;
     let blocks = row.chunks_exact(LANES);
     let rest = blocks.remainder();
     for blk in blocks {

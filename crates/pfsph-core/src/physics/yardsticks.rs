@@ -297,7 +297,7 @@ fn minimal_typed<K: Kernel<D>, const D: usize, const PAIRWISE: bool, const VISCO
                             k_cos,
                             tiny,
                             &mut ShiftLanes::default(),
-                            (0.0, &mut [0.0; D]),
+                            (0.0, 0.0, &mut [0.0; D]),
                         );
                     }
                 }
