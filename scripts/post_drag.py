@@ -26,7 +26,7 @@ snapshot.
 
   python3 scripts/post_drag.py RUN [RUN ...] [--from T] [--porous A,B] [--width W]
                                [--cells N] [--background P] [--by-cell] [--by-face]
-                               [--profile BIN]
+                               [--by-part] [--profile BIN]
   python3 scripts/post_drag.py --self-test
 
 --porous (m) bounds the posts counted (default 4e-5,3.6e-4: the quick tier's medium between
@@ -35,7 +35,12 @@ flow (default 4), --from the first snapshot time (default: the second half of th
 --background the background pressure p_b (default: the run's scene.toml, else the set-up's
 notes in the summary); --by-cell adds a table of the drag in each cell split into the
 uniform background's part and the rest, --by-face one of that part in each cell split by
-the face of the posts the fluid sits on (upstream, downstream, side), --profile BIN the
+the face of the posts the fluid sits on (upstream, downstream, side), --by-part one of that
+part in each cell split by the solid it acts on (the full posts, the bottom side wall with
+its half posts, the top one; connected solid particles, linked within 1.5 Δx, make one
+part, and a part longer than half the porous range is a side wall), at the first snapshot
+(t = 0, after the initial relaxation) and over the snapshots analysed, with each full
+post's share, --profile BIN the
 fluid's count, mean n/n0, pressure and u_x in bins of BIN m along the flow (from x = 0 to
 the outlet manifold's end). numpy and h5py; docs/validation.md, "The
 resistance of the pair-wise-force fluid".
@@ -126,6 +131,46 @@ def pair_forces(xf, vf, pf, nf, xs, ps, h, n0, mu, pb, s_fs, dx):
     return out
 
 
+def solid_parts(xs, dx):
+    """Labels of the connected parts of the solid particles xs (two particles within 1.5 dx
+    of each other are in one part), and the number of parts."""
+    q = 0.5 * dx
+    ij = np.round(xs / q).astype(int)
+    cells = {}
+    for n, k in enumerate(map(tuple, ij)):
+        cells.setdefault(k, []).append(n)
+    lab = np.full(len(xs), -1)
+    parts = 0
+    for seed in range(len(xs)):
+        if lab[seed] >= 0:
+            continue
+        lab[seed] = parts
+        stack = [seed]
+        while stack:
+            a = stack.pop()
+            ia, ja = ij[a]
+            for di in range(-3, 4):
+                for dj in range(-3, 4):
+                    for b in cells.get((ia + di, ja + dj), ()):
+                        if lab[b] < 0 and ((xs[b] - xs[a]) ** 2).sum() <= (1.5 * dx) ** 2:
+                            lab[b] = parts
+                            stack.append(b)
+        parts += 1
+    return lab, parts
+
+
+def part_of(xs, dx, porous, width):
+    """Per solid particle: its category (0 a full post, 1 the bottom side wall with its half
+    posts, 2 the top one) and its part's label."""
+    lab, parts = solid_parts(xs, dx)
+    cat = np.zeros(len(xs), int)
+    for k in range(parts):
+        m = lab == k
+        if np.ptp(xs[m, 0]) > 0.5 * (porous[1] - porous[0]):
+            cat[m] = 1 if xs[m, 1].mean() < 0.5 * width else 2
+    return cat, lab
+
+
 def background_of(run, setup, given):
     """The background pressure: --background, else the scene's first fluid's
     `background_pressure`, else the one the set-up derived (its notes)."""
@@ -147,7 +192,7 @@ def background_of(run, setup, given):
     sys.exit(f"post_drag.py: {run}: neither the scene nor the summary's notes state a background pressure: give --background")
 
 
-def analyse(run, start, porous, width, cells, background, profile=None):
+def analyse(run, start, porous, width, cells, background, profile=None, by_part=False):
     import h5py
 
     for needed in ("summary.json", "snapshots.h5"):
@@ -166,6 +211,9 @@ def analyse(run, start, porous, width, cells, background, profile=None):
     end = f[steps[-1]].attrs["time"]
     start = 0.5 * end if start is None else start
     rows = []
+    parts = {}  # --by-part: per solid id, its category and part (from the first one analysed)
+    first = None  # --by-part: the first snapshot's background part, by category and cell
+    part_rows = []  # --by-part: per snapshot analysed, the same and each full post's
     if profile:  # bins along the flow: fluid count, sum of n/n0, of p, of u_x
         edges = np.arange(0.0, porous[1] + porous[0] + 0.5 * profile, profile)
         prof = np.zeros((4, len(edges) - 1))
@@ -186,6 +234,9 @@ def analyse(run, start, porous, width, cells, background, profile=None):
         row = pair_forces(x[fl], v[fl], p[fl], rho[fl] / mass, x[s], p[s], h, n0, mu, pb, s_fs, dx)
         cell = np.floor((x[s, 0] - porous[0]) / ((porous[1] - porous[0]) / cells)).astype(int)
         cell = np.clip(cell, 0, cells - 1)
+        if by_part:
+            tab, posts, parts = by_parts(g, s, row["per_solid_bg"], cell, cells, parts, dx, porous, width)
+            part_rows.append((tab, posts))
         row["cells"] = np.bincount(cell, weights=row.pop("per_solid"), minlength=cells)
         del row["per_solid_bg"]  # the faces' sum: the cells' background part is by_face's
         row["cells_bg_face"] = np.array(
@@ -194,6 +245,16 @@ def analyse(run, start, porous, width, cells, background, profile=None):
         rows.append(row)
     if not rows:
         sys.exit(f"post_drag.py: {run}: no snapshot at or after t = {start} s")
+    if by_part:
+        g = f[steps[0]]
+        x, v = g["position"][()], g["velocity"][()]
+        p, rho, kind = g["pressure"][()], g["density"][()], g["kind"][()]
+        s = (kind == 1) & (np.abs(v).max(1) == 0.0) & (x[:, 0] > porous[0]) & (x[:, 0] < porous[1])
+        fl = kind != 1
+        r0 = pair_forces(x[fl], v[fl], p[fl], rho[fl] / mass, x[s], p[s], h, n0, mu, pb, s_fs, dx)
+        cell = np.clip(np.floor((x[s, 0] - porous[0]) / ((porous[1] - porous[0]) / cells)).astype(int), 0, cells - 1)
+        first, _, parts = by_parts(g, s, r0["per_solid_bg"], cell, cells, parts, dx, porous, width)
+        first = (float(g.attrs["time"]), first * -1.0 / width)
     per_cell = -1.0 / (width * cells)
     mean = {k: float(np.mean([r[k] for r in rows])) for k in rows[0] if not k.startswith("cells")}
     by_cell = np.mean([r["cells"] for r in rows], axis=0) * -1.0 / width
@@ -226,7 +287,36 @@ def analyse(run, start, porous, width, cells, background, profile=None):
                 print(f"| {edges[i] * 1e6:.0f}–{edges[i + 1] * 1e6:.0f} | {c / len(rows):.1f} | "
                       f"{prof[1, i] / c:.5f} | {prof[2, i] / c:.2f} | {prof[3, i] / c * 1e3:.3f} |")
         print()
-    return run, by_cell_bg, by_cell - by_cell_bg, by_face
+    part = None
+    if by_part:
+        one = part_rows[0][1]
+        posts = {k: float(np.mean([r[1][k][2] for r in part_rows])) * -1.0 / width for k in one}
+        part = dict(
+            first=first,
+            window=np.mean([r[0] for r in part_rows], axis=0) * -1.0 / width,
+            posts=[(*one[k][:2], posts[k]) for k in sorted(one, key=lambda k: one[k][0])],
+        )
+    return run, by_cell_bg, by_cell - by_cell_bg, by_face, part
+
+
+def by_parts(g, s, bg, cell, cells, parts, dx, porous, width):
+    """The background's part bg of the solids s of snapshot g summed by category (full posts,
+    bottom wall, top wall) and cell, and by full post (its centre, its particles' x-extent + dx, and its sum); the
+    parts are found once and followed by particle id."""
+    ids = g["id"][()][s]
+    xs = g["position"][()][s]
+    if not parts:
+        cat, lab = part_of(xs, dx, porous, width)
+        parts = {int(i): (int(c), int(k)) for i, c, k in zip(ids, cat, lab)}
+    cat = np.array([parts[int(i)][0] for i in ids])
+    lab = np.array([parts[int(i)][1] for i in ids])
+    table = np.array([np.bincount(cell[cat == c], weights=bg[cat == c], minlength=cells) for c in range(3)])
+    posts = {}
+    for k in np.unique(lab[cat == 0]):
+        m = lab == k
+        centre = xs[m].mean(0)
+        posts[int(k)] = (tuple(centre), float(np.ptp(xs[m, 0]) + dx), float(bg[m].sum()))
+    return table, posts, parts
 
 
 def self_test():
@@ -280,6 +370,21 @@ def self_test():
     v1 = pair_forces(xf, u1, np.full(len(xf), p0), nf, xs, np.full(len(xs), p0), h, n0, 1e-3, p0, 0.0, dx)
     v2 = pair_forces(xf, 2.0 * u1, np.full(len(xf), p0), nf, xs, np.full(len(xs), p0), h, n0, 1e-3, p0, 0.0, dx)
     assert v1["viscous"] < 0.0 and abs(v2["viscous"] / v1["viscous"] - 2.0) < 1e-12, (v1, v2)
+    # Solid parts: a long strip (a side wall, with a half disc on it) and two discs, one
+    # 3 dx from the strip's half disc (apart: the link is 1.5 dx) and one 1 dx away (joined).
+    grid = np.array([(i, j) for i in range(0, 81) for j in range(-2, 40)], float) * dx
+    strip = grid[:, 1] <= 0.0
+    half = np.hypot(grid[:, 0] - 20 * dx, grid[:, 1]) <= 6.0 * dx
+    disc = np.hypot(grid[:, 0] - 60 * dx, grid[:, 1] - 20 * dx) <= 5.0 * dx
+    near = np.hypot(grid[:, 0] - 20 * dx, grid[:, 1] - 12 * dx) <= 5.2 * dx
+    far = np.hypot(grid[:, 0] - 20 * dx, grid[:, 1] - 15.0 * dx) <= 5.0 * dx
+    for other, parts_expected in ((far, 3), (near, 2)):
+        xs2 = grid[strip | half | disc | other]
+        lab, nparts = solid_parts(xs2, dx)
+        assert nparts == parts_expected, (nparts, parts_expected)
+        cat, _ = part_of(xs2, dx, (0.0, 80 * dx), 40 * dx)
+        on_strip = xs2[:, 1] <= 0.0
+        assert (cat[on_strip] == 1).all() and (cat[np.hypot(xs2[:, 0] - 60 * dx, xs2[:, 1] - 20 * dx) <= 5 * dx] == 0).all(), cat
     print(f"post_drag.py --self-test: uniform pressure force {u['pressure']:.1e} N/m, "
           f"linear field {ratio:.4f} of -G A; ok")
 
@@ -296,6 +401,8 @@ def main():
                     help="also print the drag in each cell split into the uniform background's part and the rest")
     ap.add_argument("--by-face", action="store_true",
                     help="also print each cell's background part split by the face the fluid sits on")
+    ap.add_argument("--by-part", action="store_true",
+                    help="also print each cell's background part split into the full posts and each side wall, at t = 0 and over the window")
     ap.add_argument("--profile", type=float, metavar="BIN",
                     help="also print the fluid's count, n/n0, pressure and u_x in bins of BIN m along the flow")
     ap.add_argument("--self-test", action="store_true")
@@ -308,20 +415,35 @@ def main():
     porous = tuple(float(v) for v in a.porous.split(","))
     print("| run | p_b (Pa) | snapshots | ΔP per cell (check) | pressure drag (background + rest) | viscous | pair-wise | total drag per cell (Pa) | drag in each cell along the flow (Pa) | fluid at upstream / downstream faces |")
     print("|---|---|---|---|---|---|---|---|---|---|")
-    split = [analyse(run, a.start, porous, a.width, a.cells, a.background, a.profile) for run in a.runs]
+    split = [analyse(run, a.start, porous, a.width, a.cells, a.background, a.profile, a.by_part) for run in a.runs]
     if a.by_cell:
         print()
         print("| run | uniform background's part of the drag, each cell (Pa) | the rest (pressure, viscous, pair-wise), each cell (Pa) |")
         print("|---|---|---|")
-        for run, bg, rest, _ in split:
+        for run, bg, rest, _, _ in split:
             print(f"| {run} | {' / '.join(f'{c:.2f}' for c in bg)} | {' / '.join(f'{c:.2f}' for c in rest)} |")
     if a.by_face:
         print()
         print("| run | cell | background's part from the fluid on the posts' upstream / downstream / side faces (Pa) | sum (Pa) |")
         print("|---|---|---|---|")
-        for run, _, _, face in split:
+        for run, _, _, face, _ in split:
             for c in range(face.shape[1]):
                 print(f"| {run} | {c + 1} | {' / '.join(f'{v:.1f}' for v in face[:, c])} | {face[:, c].sum():.2f} |")
+    if a.by_part:
+        print()
+        print("| run | snapshots | full posts, each cell (Pa) | bottom side wall, each cell (Pa) | top side wall, each cell (Pa) | all (Pa) |")
+        print("|---|---|---|---|---|---|")
+        for run, _, _, _, part in split:
+            t0, first = part["first"]
+            for label, tab in ((f"t = {t0:g} s", first), ("analysed", part["window"])):
+                cols = " | ".join(" / ".join(f"{v:.2f}" for v in tab[c]) for c in range(3))
+                print(f"| {run} | {label} | {cols} | {' / '.join(f'{v:.2f}' for v in tab.sum(0))} |")
+        print()
+        print("| run | full post at (x, y) (µm) | its particles' x-extent + Δx (µm) | background's part, analysed (Pa) |")
+        print("|---|---|---|---|")
+        for run, _, _, _, part in split:
+            for (cx, cy), d, v in part["posts"]:
+                print(f"| {run} | ({cx * 1e6:.1f}, {cy * 1e6:.1f}) | {d * 1e6:.0f} | {v:.2f} |")
 
 
 if __name__ == "__main__":
