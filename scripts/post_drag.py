@@ -35,12 +35,12 @@ flow (default 4), --from the first snapshot time (default: the second half of th
 --background the background pressure p_b (default: the run's scene.toml, else the set-up's
 notes in the summary); --by-cell adds a table of the drag in each cell split into the
 uniform background's part and the rest, --by-face one of that part in each cell split by
-the face of the posts the fluid sits on (upstream, downstream, side), --by-part one of that
-part in each cell split by the solid it acts on (the full posts, the bottom side wall with
-its half posts, the top one; connected solid particles, linked within 1.5 Δx, make one
-part, and a part longer than half the porous range is a side wall), at the first snapshot
-(t = 0, after the initial relaxation) and over the snapshots analysed, with each full
-post's share, --profile BIN the
+the face of the posts the fluid sits on (upstream, downstream, side), --by-part tables of
+that part and of the whole drag in each cell split by the solid it acts on (the full posts,
+the bottom side wall with its half posts, the top one; connected solid particles, linked
+within 1.5 Δx, make one part, and a part longer than half the porous range is a side
+wall), at the first snapshot (t = 0, after the initial relaxation) and over the snapshots
+analysed, with each full post's share, --profile BIN the
 fluid's count, mean n/n0, pressure and u_x in bins of BIN m along the flow (from x = 0 to
 the outlet manifold's end). numpy and h5py; docs/validation.md, "The
 resistance of the pair-wise-force fluid".
@@ -212,7 +212,7 @@ def analyse(run, start, porous, width, cells, background, profile=None, by_part=
     start = 0.5 * end if start is None else start
     rows = []
     parts = {}  # --by-part: per solid id, its category and part (from the first one analysed)
-    first = None  # --by-part: the first snapshot's background part, by category and cell
+    first = None  # --by-part: the first snapshot's background part and all terms, by category and cell
     part_rows = []  # --by-part: per snapshot analysed, the same and each full post's
     if profile:  # bins along the flow: fluid count, sum of n/n0, of p, of u_x
         edges = np.arange(0.0, porous[1] + porous[0] + 0.5 * profile, profile)
@@ -235,7 +235,8 @@ def analyse(run, start, porous, width, cells, background, profile=None, by_part=
         cell = np.floor((x[s, 0] - porous[0]) / ((porous[1] - porous[0]) / cells)).astype(int)
         cell = np.clip(cell, 0, cells - 1)
         if by_part:
-            tab, posts, parts = by_parts(g, s, row["per_solid_bg"], cell, cells, parts, dx, porous, width)
+            vals = np.array([row["per_solid_bg"], row["per_solid"]])
+            tab, posts, parts = by_parts(g, s, vals, cell, cells, parts, dx, porous, width)
             part_rows.append((tab, posts))
         row["cells"] = np.bincount(cell, weights=row.pop("per_solid"), minlength=cells)
         del row["per_solid_bg"]  # the faces' sum: the cells' background part is by_face's
@@ -253,7 +254,8 @@ def analyse(run, start, porous, width, cells, background, profile=None, by_part=
         fl = kind != 1
         r0 = pair_forces(x[fl], v[fl], p[fl], rho[fl] / mass, x[s], p[s], h, n0, mu, pb, s_fs, dx)
         cell = np.clip(np.floor((x[s, 0] - porous[0]) / ((porous[1] - porous[0]) / cells)).astype(int), 0, cells - 1)
-        first, _, parts = by_parts(g, s, r0["per_solid_bg"], cell, cells, parts, dx, porous, width)
+        vals = np.array([r0["per_solid_bg"], r0["per_solid"]])
+        first, _, parts = by_parts(g, s, vals, cell, cells, parts, dx, porous, width)
         first = (float(g.attrs["time"]), first * -1.0 / width)
     per_cell = -1.0 / (width * cells)
     mean = {k: float(np.mean([r[k] for r in rows])) for k in rows[0] if not k.startswith("cells")}
@@ -290,7 +292,7 @@ def analyse(run, start, porous, width, cells, background, profile=None, by_part=
     part = None
     if by_part:
         one = part_rows[0][1]
-        posts = {k: float(np.mean([r[1][k][2] for r in part_rows])) * -1.0 / width for k in one}
+        posts = {k: np.mean([r[1][k][2] for r in part_rows], axis=0) * -1.0 / width for k in one}
         part = dict(
             first=first,
             window=np.mean([r[0] for r in part_rows], axis=0) * -1.0 / width,
@@ -299,10 +301,11 @@ def analyse(run, start, porous, width, cells, background, profile=None, by_part=
     return run, by_cell_bg, by_cell - by_cell_bg, by_face, part
 
 
-def by_parts(g, s, bg, cell, cells, parts, dx, porous, width):
-    """The background's part bg of the solids s of snapshot g summed by category (full posts,
-    bottom wall, top wall) and cell, and by full post (its centre, its particles' x-extent + dx, and its sum); the
-    parts are found once and followed by particle id."""
+def by_parts(g, s, vals, cell, cells, parts, dx, porous, width):
+    """Per-solid values vals (rows: the background's part, all terms) of the solids s of
+    snapshot g summed by category (full posts, bottom wall, top wall) and cell, and by full
+    post (its centre, its particles' x-extent + dx, and its sums); the parts are found once
+    and followed by particle id."""
     ids = g["id"][()][s]
     xs = g["position"][()][s]
     if not parts:
@@ -310,12 +313,13 @@ def by_parts(g, s, bg, cell, cells, parts, dx, porous, width):
         parts = {int(i): (int(c), int(k)) for i, c, k in zip(ids, cat, lab)}
     cat = np.array([parts[int(i)][0] for i in ids])
     lab = np.array([parts[int(i)][1] for i in ids])
-    table = np.array([np.bincount(cell[cat == c], weights=bg[cat == c], minlength=cells) for c in range(3)])
+    table = np.array([[np.bincount(cell[cat == c], weights=v[cat == c], minlength=cells) for c in range(3)]
+                      for v in vals])
     posts = {}
     for k in np.unique(lab[cat == 0]):
         m = lab == k
         centre = xs[m].mean(0)
-        posts[int(k)] = (tuple(centre), float(np.ptp(xs[m, 0]) + dx), float(bg[m].sum()))
+        posts[int(k)] = (tuple(centre), float(np.ptp(xs[m, 0]) + dx), vals[:, m].sum(1))
     return table, posts, parts
 
 
@@ -431,19 +435,20 @@ def main():
                 print(f"| {run} | {c + 1} | {' / '.join(f'{v:.1f}' for v in face[:, c])} | {face[:, c].sum():.2f} |")
     if a.by_part:
         print()
-        print("| run | snapshots | full posts, each cell (Pa) | bottom side wall, each cell (Pa) | top side wall, each cell (Pa) | all (Pa) |")
-        print("|---|---|---|---|---|---|")
-        for run, _, _, _, part in split:
-            t0, first = part["first"]
-            for label, tab in ((f"t = {t0:g} s", first), ("analysed", part["window"])):
-                cols = " | ".join(" / ".join(f"{v:.2f}" for v in tab[c]) for c in range(3))
-                print(f"| {run} | {label} | {cols} | {' / '.join(f'{v:.2f}' for v in tab.sum(0))} |")
-        print()
-        print("| run | full post at (x, y) (µm) | its particles' x-extent + Δx (µm) | background's part, analysed (Pa) |")
-        print("|---|---|---|---|")
+        for q, what in enumerate(("the uniform background's part of the drag", "the drag, all terms")):
+            print(f"| run | snapshots | {what}: full posts, each cell (Pa) | bottom side wall, each cell (Pa) | top side wall, each cell (Pa) | all (Pa) |")
+            print("|---|---|---|---|---|---|")
+            for run, _, _, _, part in split:
+                t0, first = part["first"]
+                for label, tab in ((f"t = {t0:g} s", first[q]), ("analysed", part["window"][q])):
+                    cols = " | ".join(" / ".join(f"{v:.2f}" for v in tab[c]) for c in range(3))
+                    print(f"| {run} | {label} | {cols} | {' / '.join(f'{v:.2f}' for v in tab.sum(0))} |")
+            print()
+        print("| run | full post at (x, y) (µm) | its particles' x-extent + Δx (µm) | background's part, analysed (Pa) | all terms, analysed (Pa) |")
+        print("|---|---|---|---|---|")
         for run, _, _, _, part in split:
             for (cx, cy), d, v in part["posts"]:
-                print(f"| {run} | ({cx * 1e6:.1f}, {cy * 1e6:.1f}) | {d * 1e6:.0f} | {v:.2f} |")
+                print(f"| {run} | ({cx * 1e6:.1f}, {cy * 1e6:.1f}) | {d * 1e6:.0f} | {v[0]:.2f} | {v[1]:.2f} |")
 
 
 if __name__ == "__main__":
