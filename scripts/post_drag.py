@@ -24,14 +24,14 @@ over L. Also reported: how many fluid particles sit within
 neighbours to the particle within 45° of minus the flow) against the downstream faces, per
 snapshot.
 
-  python3 scripts/post_drag.py RUN [RUN ...] [--from T] [--porous A,B] [--width W]
+  python3 scripts/post_drag.py RUN [RUN ...] [--from T] [--to T] [--porous A,B] [--width W]
                                [--cells N] [--background P] [--by-cell] [--by-face]
-                               [--by-part] [--profile BIN]
+                               [--by-part] [--cell-series] [--profile BIN]
   python3 scripts/post_drag.py --self-test
 
 --porous (m) bounds the posts counted (default 4e-5,3.6e-4: the quick tier's medium between
 its manifolds), --width is the channel width (default 2.4e-4 m), --cells the cells along the
-flow (default 4), --from the first snapshot time (default: the second half of the run),
+flow (default 4), --from the first snapshot time (default: the second half of the run), --to the last,
 --background the background pressure p_b (default: the run's scene.toml, else the set-up's
 notes in the summary); --by-cell adds a table of the drag in each cell split into the
 uniform background's part and the rest, --by-face one of that part in each cell split by
@@ -40,7 +40,8 @@ that part and of the whole drag in each cell split by the solid it acts on (the 
 the bottom side wall with its half posts, the top one; connected solid particles, linked
 within 1.5 Δx, make one part, and a part longer than half the porous range is a side
 wall), at the first snapshot (t = 0, after the initial relaxation) and over the snapshots
-analysed, with each full post's share, --profile BIN the
+analysed, with each full post's share, --cell-series the drag in each cell snapshot by
+snapshot with its mean and standard deviation, --profile BIN the
 fluid's count, mean n/n0, pressure and u_x in bins of BIN m along the flow (from x = 0 to
 the outlet manifold's end). numpy and h5py; docs/validation.md, "The
 resistance of the pair-wise-force fluid".
@@ -192,7 +193,8 @@ def background_of(run, setup, given):
     sys.exit(f"post_drag.py: {run}: neither the scene nor the summary's notes state a background pressure: give --background")
 
 
-def analyse(run, start, porous, width, cells, background, profile=None, by_part=False):
+def analyse(run, start, porous, width, cells, background, profile=None, by_part=False, stop=None,
+            series=False):
     import h5py
 
     for needed in ("summary.json", "snapshots.h5"):
@@ -214,12 +216,13 @@ def analyse(run, start, porous, width, cells, background, profile=None, by_part=
     parts = {}  # --by-part: per solid id, its category and part (from the first one analysed)
     first = None  # --by-part: the first snapshot's background part and all terms, by category and cell
     part_rows = []  # --by-part: per snapshot analysed, the same and each full post's
+    times = []  # the snapshots analysed
     if profile:  # bins along the flow: fluid count, sum of n/n0, of p, of u_x
         edges = np.arange(0.0, porous[1] + porous[0] + 0.5 * profile, profile)
         prof = np.zeros((4, len(edges) - 1))
     for name in steps:
         g = f[name]
-        if g.attrs["time"] < start:
+        if g.attrs["time"] < start or (stop is not None and g.attrs["time"] > stop):
             continue
         x, v = g["position"][()], g["velocity"][()]
         p, rho, kind = g["pressure"][()], g["density"][()], g["kind"][()]
@@ -239,6 +242,7 @@ def analyse(run, start, porous, width, cells, background, profile=None, by_part=
             tab, posts, parts = by_parts(g, s, vals, cell, cells, parts, dx, porous, width)
             part_rows.append((tab, posts))
         row["cells"] = np.bincount(cell, weights=row.pop("per_solid"), minlength=cells)
+        times.append(float(g.attrs["time"]))
         del row["per_solid_bg"]  # the faces' sum: the cells' background part is by_face's
         row["cells_bg_face"] = np.array(
             [np.bincount(cell, weights=w, minlength=cells) for w in row.pop("per_solid_bg_face")]
@@ -260,6 +264,15 @@ def analyse(run, start, porous, width, cells, background, profile=None, by_part=
     per_cell = -1.0 / (width * cells)
     mean = {k: float(np.mean([r[k] for r in rows])) for k in rows[0] if not k.startswith("cells")}
     by_cell = np.mean([r["cells"] for r in rows], axis=0) * -1.0 / width
+    if series:
+        per = np.array([r["cells"] for r in rows]) * -1.0 / width
+        print(f"\n{run}: the drag in each cell (Pa), all terms, snapshot by snapshot")
+        print("| t (ms) | " + " | ".join(f"cell {c + 1}" for c in range(cells)) + " |")
+        print("|---|" + "---|" * cells)
+        for t, r in zip(times, per):
+            print(f"| {t * 1e3:.2f} | " + " | ".join(f"{v:.1f}" for v in r) + " |")
+        print("| mean | " + " | ".join(f"{v:.1f}" for v in per.mean(0)) + " |")
+        print("| standard deviation | " + " | ".join(f"{v:.1f}" for v in per.std(0)) + " |\n")
     by_face = np.mean([r["cells_bg_face"] for r in rows], axis=0) * -1.0 / width
     by_cell_bg = by_face.sum(0)
     total = np.array([r["pressure"] + r["viscous"] + r["pairwise"] for r in rows]) * per_cell
@@ -277,7 +290,7 @@ def analyse(run, start, porous, width, cells, background, profile=None, by_part=
         f"({mean['background'] * per_cell:.2f} + {(mean['pressure'] - mean['background']) * per_cell:.2f}) "
         f"| {mean['viscous'] * per_cell:.2f} | {pairwise} "
         f"| {total.mean():.2f} ± {total.std():.2f} | {' / '.join(f'{c:.2f}' for c in by_cell)} "
-        f"| {mean['up'] / len(rows):.1f} / {mean['down'] / len(rows):.1f} |"
+        f"| {mean['up']:.1f} / {mean['down']:.1f} |"
     )
     if profile:
         print(f"\n{run}: the fluid along the flow, mean over {len(rows)} snapshots")
@@ -397,6 +410,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("runs", nargs="*")
     ap.add_argument("--from", dest="start", type=float)
+    ap.add_argument("--to", dest="stop", type=float, help="the last snapshot time analysed (default: the run's end)")
     ap.add_argument("--porous", default="4e-5,3.6e-4")
     ap.add_argument("--width", type=float, default=2.4e-4)
     ap.add_argument("--cells", type=int, default=4)
@@ -405,6 +419,8 @@ def main():
                     help="also print the drag in each cell split into the uniform background's part and the rest")
     ap.add_argument("--by-face", action="store_true",
                     help="also print each cell's background part split by the face the fluid sits on")
+    ap.add_argument("--cell-series", action="store_true",
+                    help="also print each snapshot's drag in each cell, with their mean and standard deviation")
     ap.add_argument("--by-part", action="store_true",
                     help="also print each cell's background part split into the full posts and each side wall, at t = 0 and over the window")
     ap.add_argument("--profile", type=float, metavar="BIN",
@@ -419,7 +435,8 @@ def main():
     porous = tuple(float(v) for v in a.porous.split(","))
     print("| run | p_b (Pa) | snapshots | ΔP per cell (check) | pressure drag (background + rest) | viscous | pair-wise | total drag per cell (Pa) | drag in each cell along the flow (Pa) | fluid at upstream / downstream faces |")
     print("|---|---|---|---|---|---|---|---|---|---|")
-    split = [analyse(run, a.start, porous, a.width, a.cells, a.background, a.profile, a.by_part) for run in a.runs]
+    split = [analyse(run, a.start, porous, a.width, a.cells, a.background, a.profile, a.by_part, a.stop,
+                     a.cell_series) for run in a.runs]
     if a.by_cell:
         print()
         print("| run | uniform background's part of the drag, each cell (Pa) | the rest (pressure, viscous, pair-wise), each cell (Pa) |")
