@@ -402,6 +402,46 @@ def self_test():
         cat, _ = part_of(xs2, dx, (0.0, 80 * dx), 40 * dx)
         on_strip = xs2[:, 1] <= 0.0
         assert (cat[on_strip] == 1).all() and (cat[np.hypot(xs2[:, 0] - 60 * dx, xs2[:, 1] - 20 * dx) <= 5 * dx] == 0).all(), cat
+    # The whole reading on a synthetic run folder: two snapshots of the lattice post in a
+    # uniform pressure. The face counts are per snapshot (they were once divided by the
+    # number of snapshots again), and the parts' background sums are the cells'.
+    import contextlib
+    import io
+    import tempfile
+
+    import h5py
+
+    shift = np.array([40.0 * dx, 40.0 * dx])
+    keep = np.abs(x).max(1) < 20.0 * dx
+    pos = x[keep] + shift
+    kind = np.where(in_post[keep], 1, 0).astype(np.uint8)
+    fluid = kind == 0
+    mass = 1e-9
+    with tempfile.TemporaryDirectory() as tmp:
+        setup = dict(h=h, dx=dx, rest_number_density=n0,
+                     phases=[dict(particle_mass=mass, viscosity=1e-3, density=1000.0),
+                             dict(particle_mass=mass, viscosity=None, density=None)])
+        json.dump(dict(setup=setup, validation=[]), open(f"{tmp}/summary.json", "w"))
+        with h5py.File(f"{tmp}/snapshots.h5", "w") as h5:
+            for k, t in enumerate((0.0, 1e-3)):
+                grp = h5.create_group(f"step_{k:08d}")
+                grp.attrs["time"] = t
+                grp["position"] = pos
+                grp["velocity"] = np.zeros_like(pos)
+                grp["pressure"] = np.full(len(pos), p0)
+                grp["density"] = np.where(fluid, mass * n0, 0.0)
+                grp["kind"] = kind
+                grp["id"] = np.arange(len(pos))
+        porous = (pos[:, 0].min() - dx, pos[:, 0].max() + dx)
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            _, bg_cells, _, _, part = analyse(tmp, 0.0, porous, 20 * dx, 2, p0, by_part=True, series=True)
+        row = next(line for line in out.getvalue().splitlines() if line.startswith(f"| {tmp} |"))
+        up, down = (float(v) for v in row.rstrip(" |").split("|")[-1].split("/"))
+        assert (up, down) == (u["up"], u["down"]), (row, u["up"], u["down"])
+        assert abs(part["window"][0].sum(0) - bg_cells).max() <= 1e-9 * p0, (part, bg_cells)
+        assert (part["window"][0][1:] == 0.0).all() and len(part["posts"]) == 1, part
+        assert "| standard deviation |" in out.getvalue(), out.getvalue()
     print(f"post_drag.py --self-test: uniform pressure force {u['pressure']:.1e} N/m, "
           f"linear field {ratio:.4f} of -G A; ok")
 
