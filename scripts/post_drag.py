@@ -220,23 +220,28 @@ def analyse(run, start, porous, width, cells, background, profile=None, by_part=
     if profile:  # bins along the flow: fluid count, sum of n/n0, of p, of u_x
         edges = np.arange(0.0, porous[1] + porous[0] + 0.5 * profile, profile)
         prof = np.zeros((4, len(edges) - 1))
+
+    def forces_of(g):
+        """One snapshot's fields, its fixed solids s of the porous region (the buffers'
+        support layers move), its non-solids fl, the solids' forces and their cells."""
+        x, v = g["position"][()], g["velocity"][()]
+        p, rho, kind = g["pressure"][()], g["density"][()], g["kind"][()]
+        s = (kind == 1) & (np.abs(v).max(1) == 0.0) & (x[:, 0] > porous[0]) & (x[:, 0] < porous[1])
+        fl = kind != 1
+        row = pair_forces(x[fl], v[fl], p[fl], rho[fl] / mass, x[s], p[s], h, n0, mu, pb, s_fs, dx)
+        cell = np.floor((x[s, 0] - porous[0]) / ((porous[1] - porous[0]) / cells)).astype(int)
+        return x, v, p, rho, s, fl, row, np.clip(cell, 0, cells - 1)
+
     for name in steps:
         g = f[name]
         if g.attrs["time"] < start or (stop is not None and g.attrs["time"] > stop):
             continue
-        x, v = g["position"][()], g["velocity"][()]
-        p, rho, kind = g["pressure"][()], g["density"][()], g["kind"][()]
-        # Fixed solids of the porous region (the buffers' support layers move).
-        s = (kind == 1) & (np.abs(v).max(1) == 0.0) & (x[:, 0] > porous[0]) & (x[:, 0] < porous[1])
-        fl = kind != 1
+        x, v, p, rho, s, fl, row, cell = forces_of(g)
         if profile:
             b = np.digitize(x[fl, 0], edges) - 1
             ok = (b >= 0) & (b < len(edges) - 1)
             for q, wts in enumerate((None, rho[fl] / mass / n0, p[fl], v[fl, 0])):
                 prof[q] += np.bincount(b[ok], weights=None if wts is None else wts[ok], minlength=len(edges) - 1)
-        row = pair_forces(x[fl], v[fl], p[fl], rho[fl] / mass, x[s], p[s], h, n0, mu, pb, s_fs, dx)
-        cell = np.floor((x[s, 0] - porous[0]) / ((porous[1] - porous[0]) / cells)).astype(int)
-        cell = np.clip(cell, 0, cells - 1)
         if by_part:
             vals = np.array([row["per_solid_bg"], row["per_solid"]])
             tab, posts, parts = by_parts(g, s, vals, cell, cells, parts, dx, porous, width)
@@ -252,15 +257,14 @@ def analyse(run, start, porous, width, cells, background, profile=None, by_part=
         sys.exit(f"post_drag.py: {run}: no snapshot at or after t = {start} s")
     if by_part:
         g = f[steps[0]]
-        x, v = g["position"][()], g["velocity"][()]
-        p, rho, kind = g["pressure"][()], g["density"][()], g["kind"][()]
-        s = (kind == 1) & (np.abs(v).max(1) == 0.0) & (x[:, 0] > porous[0]) & (x[:, 0] < porous[1])
-        fl = kind != 1
-        r0 = pair_forces(x[fl], v[fl], p[fl], rho[fl] / mass, x[s], p[s], h, n0, mu, pb, s_fs, dx)
-        cell = np.clip(np.floor((x[s, 0] - porous[0]) / ((porous[1] - porous[0]) / cells)).astype(int), 0, cells - 1)
-        vals = np.array([r0["per_solid_bg"], r0["per_solid"]])
-        first, _, parts = by_parts(g, s, vals, cell, cells, parts, dx, porous, width)
-        first = (float(g.attrs["time"]), first * -1.0 / width)
+        t0 = float(g.attrs["time"])
+        if times[0] == t0:  # the first snapshot was analysed: its table is already there
+            first = part_rows[0][0]
+        else:
+            _, _, _, _, s, _, r0, cell = forces_of(g)
+            vals = np.array([r0["per_solid_bg"], r0["per_solid"]])
+            first, _, parts = by_parts(g, s, vals, cell, cells, parts, dx, porous, width)
+        first = (t0, first * -1.0 / width)
     per_cell = -1.0 / (width * cells)
     mean = {k: float(np.mean([r[k] for r in rows])) for k in rows[0] if not k.startswith("cells")}
     by_cell = np.mean([r["cells"] for r in rows], axis=0) * -1.0 / width
